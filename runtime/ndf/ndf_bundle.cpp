@@ -1,5 +1,8 @@
 #include "ndf/ndf_bundle.h"
 
+#include <string>
+#include <utility>
+
 namespace roam::ndf {
 
 Status LoadNdfModel(const bundle::ModelData& data, NdfModel* out) {
@@ -13,6 +16,7 @@ Status LoadNdfModel(const bundle::ModelData& data, NdfModel* out) {
   ROAM_RETURN_IF_ERROR(data.config.GetInt("latent", &c.latent));
   ROAM_RETURN_IF_ERROR(data.config.GetInt("hidden", &c.hidden));
   ROAM_RETURN_IF_ERROR(data.config.GetInt("decoder_blocks", &c.decoder_blocks));
+  ROAM_RETURN_IF_ERROR(data.config.GetIntOr("encode_points", 0, &c.encode_points));
   double slope = 0.0;
   ROAM_RETURN_IF_ERROR(data.config.GetFloat("leaky_slope", &slope));
   c.leaky_slope = static_cast<float>(slope);
@@ -22,10 +26,13 @@ Status LoadNdfModel(const bundle::ModelData& data, NdfModel* out) {
     return Status::Error(ROAM_ERROR_UNSUPPORTED, "model '" + data.name + "' uses normalisation '" + rule +
                                                      "'; this runtime implements 'mean_distance' (docs/ndf.md §1)");
   }
-  int64_t latent_normalisation = 0;
-  ROAM_RETURN_IF_ERROR(data.config.GetIntOr("latent_normalisation", int64_t{0}, &latent_normalisation));
-  if (latent_normalisation != 0) {
-    return Status::Error(ROAM_ERROR_UNSUPPORTED, "model '" + data.name + "' was trained with the experimental latent normalisation");
+  for (auto [key, flag] : {std::pair{"pooled_normalisation", &c.pooled_normalisation}, std::pair{"latent_normalisation", &c.latent_normalisation}}) {
+    int64_t value = 0;
+    ROAM_RETURN_IF_ERROR(data.config.GetIntOr(key, int64_t{0}, &value));
+    if (value != 0 && value != 1) {
+      return Status::Error(ROAM_ERROR_PARSE, "model '" + data.name + "': config " + key + " = " + std::to_string(value) + " is not 0 or 1");
+    }
+    *flag = value == 1;
   }
   ROAM_RETURN_IF_ERROR(c.Validate());
   for (const bundle::TensorData& t : data.tensors) {

@@ -27,6 +27,7 @@ Status NdfConfig::Validate() const {
   ROAM_RETURN_IF_ERROR(CheckRange("latent", latent, 1, kMaxWidth));
   ROAM_RETURN_IF_ERROR(CheckRange("hidden", hidden, 1, kMaxWidth));
   ROAM_RETURN_IF_ERROR(CheckRange("decoder_blocks", decoder_blocks, 0, kMaxBlocks));
+  if (encode_points != 0) ROAM_RETURN_IF_ERROR(CheckRange("encode_points", encode_points, knn_k, 65536));
   if (!(leaky_slope >= 0.0f && leaky_slope <= 1.0f)) {
     return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "NDF config: leaky_slope = " + std::to_string(leaky_slope) + " is outside [0, 1]");
   }

@@ -13,6 +13,13 @@ struct NdfConfig {
   int hidden = 128;          // `hidden`: decoder width H
   int decoder_blocks = 5;    // `decoder_blocks`: B_d
   float leaky_slope = 0.2f;  // `leaky_slope`: α of the VN and decoder leaky ReLUs
+  // `pooled_normalisation` / `latent_normalisation` (0 or 1, absent = 0; docs/ndf.md §4):
+  // divide the pooled block input G, and the latent z, by their mean vector norm.
+  bool pooled_normalisation = false;
+  bool latent_normalisation = false;
+  // `encode_points` (absent = 0): a larger cloud is first reduced to this many points by
+  // farthest-point sampling (docs/ndf.md §4); 0 encodes every point.
+  int encode_points = 0;
 
   // x₀ = [‖q'‖² ; ⟨q', z_a⟩ ; ⟨z_a, (Mz)_a⟩]
   int InputDim() const { return 1 + 2 * latent; }

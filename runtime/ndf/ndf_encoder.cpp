@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "geometry/farthest_point_sampling.h"
 #include "ndf/ndf_kernels.h"
 
 namespace roam::ndf {
@@ -44,6 +45,15 @@ void PoolPoints(const Eigen::MatrixXf& features, int n, Eigen::MatrixXf* pooled)
   *pooled /= static_cast<float>(n);
 }
 
+// Divides a set of 3-vectors (one per row) by their mean norm: a rotation-invariant scale,
+// so the direction pattern is kept and the size no longer depends on how nearly the mean of
+// nearly linear per-point features cancels (docs/ndf.md §4).
+template <typename Rows>
+void DivideByMeanNorm(Rows& vectors) {
+  const float mean = vectors.rowwise().norm().mean();
+  vectors /= mean + 1e-6f;
+}
+
 }  // namespace
 
 Status NdfEncodeWorkspace::Prepare(const NdfConfig& config, int max_points) {
@@ -55,6 +65,9 @@ Status NdfEncodeWorkspace::Prepare(const NdfConfig& config, int max_points) {
   const int C = config.channels;
   config_ = config;
   capacity_ = max_points;
+  subset_.assign(static_cast<size_t>(max_points), 0);
+  subset_points_.assign(static_cast<size_t>(max_points), math::Vec3::Zero());
+  subset_distance_.assign(static_cast<size_t>(max_points), 0.0f);
   points_.setZero(max_points, 3);
   distance_.setZero(max_points);
   neighbours_.assign(static_cast<size_t>(config.knn_k), 0);
@@ -95,16 +108,22 @@ Status NdfEncodeJob::Validate() const {
 
 Status NdfEncodeJob::Run() const {
   ROAM_RETURN_IF_ERROR(Validate());
-  Normalisation norm;
-  ROAM_RETURN_IF_ERROR(ComputeNormalisation(cloud, &norm));  // also rejects NaN and degenerate clouds
-
   const NdfConfig& config = model->config;
   const NdfWeights& w = model->weights;
   NdfEncodeWorkspace& ws = *workspace;
-  const int n = static_cast<int>(cloud.size());
+  Normalisation norm;
+  ROAM_RETURN_IF_ERROR(ComputeNormalisation(cloud, &norm));  // rejects NaN and degenerate clouds before sampling
+  std::span<const math::Vec3> encoded = cloud;
+  if (config.encode_points > 0 && cloud.size() > static_cast<size_t>(config.encode_points)) {
+    const int m = FarthestPointSample(cloud, config.encode_points, ws.subset_, ws.subset_distance_);
+    for (int i = 0; i < m; ++i) ws.subset_points_[i] = cloud[ws.subset_[i]];
+    encoded = std::span<const math::Vec3>(ws.subset_points_.data(), static_cast<size_t>(m));
+    ROAM_RETURN_IF_ERROR(ComputeNormalisation(encoded, &norm));
+  }
+  const int n = static_cast<int>(encoded.size());
   const int k = config.knn_k, C = config.channels, K = config.latent;
   const float alpha = config.leaky_slope;
-  for (int i = 0; i < n; ++i) ws.points_.row(i) = norm.Apply(cloud[i]).transpose();
+  for (int i = 0; i < n; ++i) ws.points_.row(i) = norm.Apply(encoded[i]).transpose();
 
   // 1–2. Edge layer, fused: for each edge j of point i, Q = W_pos E_ij and Dir = U_pos E_ij
   // channel by channel, VN-LeakyReLU, mean over the k edges. E_ij is never stored.
@@ -155,6 +174,7 @@ Status NdfEncodeJob::Run() const {
   const int columns = 3 * n;
   for (const NdfEncoderBlockWeights& block : w.enc_blocks) {
     PoolPoints(ws.features_, n, &ws.pooled_);
+    if (config.pooled_normalisation) DivideByMeanNorm(ws.pooled_);
     internal::Product(ws.pooled_q_, block.W.rightCols(C), ws.pooled_);
     internal::Product(ws.pooled_dir_, block.U.rightCols(C), ws.pooled_);
     internal::Product(ws.q_.leftCols(columns), block.W.leftCols(C), ws.features_.leftCols(columns));
@@ -175,6 +195,7 @@ Status NdfEncodeJob::Run() const {
   out.norm = norm;
   out.z.resize(K, 3);
   internal::Product(out.z, w.enc_out_W, ws.pooled_);
+  if (config.latent_normalisation) DivideByMeanNorm(out.z);
   internal::Product(ws.mixed_, w.dec_latent_M, out.z);  // (M z)_a = Σ_b M_ab z_b
   out.invariants.resize(K);
   for (int a = 0; a < K; ++a) out.invariants[a] = out.z.row(a).dot(ws.mixed_.row(a));

@@ -43,6 +43,9 @@ class NdfEncodeWorkspace {
   friend struct NdfEncodeJob;
   NdfConfig config_;
   int capacity_ = 0;
+  std::vector<int> subset_;                         // farthest-point subset (config.encode_points)
+  std::vector<math::Vec3> subset_points_;
+  std::vector<float> subset_distance_;
   Eigen::Matrix<float, Eigen::Dynamic, 3> points_;  // normalised cloud, one contiguous column per axis
   Eigen::VectorXf distance_;                        // squared distances from one point to all
   std::vector<int> neighbours_;                     // k nearest of one point
@@ -54,7 +57,9 @@ class NdfEncodeWorkspace {
 };
 
 // Encodes one cloud. Validate: model, workspace (prepared for model->config) and latent set;
-// 1 <= knn_k <= cloud size <= workspace capacity. Run additionally fails with
+// 1 <= knn_k <= cloud size <= workspace capacity. A cloud larger than config.encode_points
+// (when set) is reduced to that many points by farthest-point sampling first, and the
+// normalisation is that of the encoded points. Run additionally fails with
 // ROAM_ERROR_INVALID_ARGUMENT for NaN/infinite points or a cloud whose points all coincide.
 // k-NN is brute force (O(N²), fine to a few thousand points), in the normalised frame, ordered
 // by (squared distance, index): the point itself is always a candidate at distance 0.

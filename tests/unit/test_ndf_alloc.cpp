@@ -169,6 +169,12 @@ TEST_CASE("ndf alloc: encode, evaluate and gradient allocate nothing after warm-
     config.latent = 128;
     CheckNoAllocations(config);
   }
+  SUBCASE("farthest-point reduction and normalisations (the shipped model's path)") {
+    ndf::NdfConfig config;
+    config.encode_points = 512;
+    config.pooled_normalisation = config.latent_normalisation = true;
+    CheckNoAllocations(config);
+  }
 }
 
 }  // namespace

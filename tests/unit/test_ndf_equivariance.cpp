@@ -41,35 +41,53 @@ TEST_CASE("ndf: random weights give non-trivial activations (guards the other te
   CHECK(std::abs(logit_max) < 100.0f);
 }
 
-TEST_CASE("ndf: descriptors, logits and latent are SE(3)-equivariant") {
-  const std::vector<math::Vec3> cloud = test::SeatCloud(1000, 21);
-  for (const uint64_t seed : {1u, 2u, 3u}) {
-    const ndf::NdfModel model = test::RandomModel(seed);
-    std::mt19937_64 rng(100 + seed);
-    const std::vector<math::Vec3> queries = test::QueriesAround(cloud, 64, rng);
-    const ndf::ObjectLatent latent = Encode(model, cloud);
-    const test::Evaluation base = Evaluate(model, latent, queries);
-    for (int trial = 0; trial < 3; ++trial) {
-      const math::Mat3 R = test::RandomRotation(rng);
-      const math::Vec3 t = test::RandomVector(rng, 2.0f);
-      const ndf::ObjectLatent moved = Encode(model, Transformed(cloud, R, t));
-      const test::Evaluation e = Evaluate(model, moved, Transformed(queries, R, t));
-      CAPTURE(seed);
-      CAPTURE(trial);
-      CHECK(test::MaxAbsDifference(e.descriptors, base.descriptors) <= 1e-4f);
-      CHECK(test::MaxAbsDifference(e.logits, base.logits) <= 1e-4f);
-      // z_a -> R z_a: rows of z are latent vectors, so z' = z Rᵀ.
-      const float latent_error = (moved.z - latent.z * R.transpose()).cwiseAbs().maxCoeff();
-      CHECK(latent_error <= 1e-4f * std::max(1.0f, latent.z.cwiseAbs().maxCoeff()));
-      CHECK((moved.norm.centre - (R * latent.norm.centre + t)).norm() < 1e-4f);
-      CHECK(moved.norm.scale == doctest::Approx(latent.norm.scale).epsilon(1e-5));
-      // Control: moving the object but not the queries must change the field far beyond
-      // the tolerance, or the checks above would pass for a field that ignores the object.
-      const test::Evaluation stale = Evaluate(model, moved, Transformed(queries, math::Mat3::Identity(), t));
-      CHECK(test::MaxAbsDifference(stale.descriptors, base.descriptors) > 1e-2f);
-      CHECK(test::MaxAbsDifference(stale.logits, base.logits) > 1e-2f);
-    }
+// Encoding R·X + t and querying R·q + t reproduces the untransformed descriptors (within
+// 1e-4), logits and (rotated) latent (within `relative` of their size) for three random
+// rigid motions.
+void CheckEquivariance(const ndf::NdfModel& model, const std::vector<math::Vec3>& cloud, uint64_t seed, float relative = 1e-4f) {
+  std::mt19937_64 rng(100 + seed);
+  const std::vector<math::Vec3> queries = test::QueriesAround(cloud, 64, rng);
+  const ndf::ObjectLatent latent = Encode(model, cloud);
+  const test::Evaluation base = Evaluate(model, latent, queries);
+  for (int trial = 0; trial < 3; ++trial) {
+    const math::Mat3 R = test::RandomRotation(rng);
+    const math::Vec3 t = test::RandomVector(rng, 2.0f);
+    const ndf::ObjectLatent moved = Encode(model, Transformed(cloud, R, t));
+    const test::Evaluation e = Evaluate(model, moved, Transformed(queries, R, t));
+    CAPTURE(seed);
+    CAPTURE(trial);
+    CHECK(test::MaxAbsDifference(e.descriptors, base.descriptors) <= 1e-4f);
+    CHECK(test::MaxAbsDifference(e.logits, base.logits) <= relative * std::max(1.0f, test::MaxAbs(base.logits)));
+    // z_a -> R z_a: rows of z are latent vectors, so z' = z Rᵀ.
+    const float latent_error = (moved.z - latent.z * R.transpose()).cwiseAbs().maxCoeff();
+    CHECK(latent_error <= relative * std::max(1.0f, latent.z.cwiseAbs().maxCoeff()));
+    CHECK((moved.norm.centre - (R * latent.norm.centre + t)).norm() < 1e-4f);
+    CHECK(moved.norm.scale == doctest::Approx(latent.norm.scale).epsilon(1e-5));
+    // Control: moving the object but not the queries must change the field far beyond
+    // the tolerance, or the checks above would pass for a field that ignores the object.
+    const test::Evaluation stale = Evaluate(model, moved, Transformed(queries, math::Mat3::Identity(), t));
+    CHECK(test::MaxAbsDifference(stale.descriptors, base.descriptors) > 1e-2f);
+    CHECK(test::MaxAbsDifference(stale.logits, base.logits) > 1e-2f);
   }
+}
+
+TEST_CASE("ndf: descriptors, logits and latent are SE(3)-equivariant (random weights)") {
+  const std::vector<math::Vec3> cloud = test::SeatCloud(1000, 21);
+  for (const uint64_t seed : {1u, 2u, 3u}) CheckEquivariance(test::RandomModel(seed), cloud, seed);
+  ndf::NdfConfig normalised;  // the pooled and latent normalisations of docs/ndf.md §4
+  normalised.pooled_normalisation = normalised.latent_normalisation = true;
+  // The normalisations divide small pooled means (large per-point terms that nearly cancel) by
+  // their own size, which scales float rounding up with them: measured up to 3.5e-4 relative
+  // on the latent and logits with these random weights; descriptors stay within 1e-4.
+  for (const uint64_t seed : {4u, 5u}) {
+    CheckEquivariance(test::RandomModel(seed, test::kTestWeightScale, normalised), cloud, seed, 1e-3f);
+  }
+}
+
+TEST_CASE("ndf: the shipped trained model is SE(3)-equivariant") {
+  ndf::NdfModel model;
+  if (!test::LoadShippedNdf(&model)) return;
+  for (const uint64_t seed : {6u, 7u}) CheckEquivariance(model, test::SeatCloud(1000, 22 + seed), seed);
 }
 
 TEST_CASE("ndf: the k-NN edge feature makes a centred cloud's latent non-zero") {

@@ -70,6 +70,10 @@ TEST_CASE("ndf parity: Eigen matches libtorch on the trainer's vectors (random w
   CheckParity(test::TestDataPath("ndf/parity_random.roam"));
 }
 
+TEST_CASE("ndf parity: with the pooled and latent normalisations (random weights)") {
+  CheckParity(test::TestDataPath("ndf/parity_random_normalised.roam"));
+}
+
 TEST_CASE("ndf parity: the shipped model matches its own stored vectors") {
   const std::string shipped = test::SdkPath("models/roam_default.roam");
   if (!std::filesystem::exists(shipped)) {
@@ -94,6 +98,9 @@ TEST_CASE("ndf bundle loader rejects other kinds and broken models") {
   bundle::ModelData other_rule = *weights;
   other_rule.config.SetString("normalisation", "bounding_box");
   CHECK(ndf::LoadNdfModel(other_rule, &model).code == ROAM_ERROR_UNSUPPORTED);
+  bundle::ModelData bad_flag = *weights;
+  bad_flag.config.SetInt("pooled_normalisation", 2);
+  CHECK(ndf::LoadNdfModel(bad_flag, &model).code == ROAM_ERROR_PARSE);
   bundle::ModelData bad_shape = *weights;
   bad_shape.tensors.front().shape = {1, static_cast<int32_t>(bad_shape.tensors.front().data.size())};
   CHECK(ndf::LoadNdfModel(bad_shape, &model).code == ROAM_ERROR_PARSE);

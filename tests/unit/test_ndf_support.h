@@ -5,12 +5,16 @@
 
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <random>
 #include <vector>
 
+#include "bundle/bundle_io.h"
 #include "geometry/surface_sampling.h"
 #include "math/types.h"
 #include "ndf/ndf.h"
+#include "ndf/ndf_bundle.h"
+#include "test_paths.h"
 
 namespace roam::test {
 
@@ -136,6 +140,30 @@ inline float MaxAbsDifference(const std::vector<float>& a, const std::vector<flo
   float worst = 0.0f;
   for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
   return worst;
+}
+
+inline float MaxAbs(const std::vector<float>& a) {
+  float worst = 0.0f;
+  for (const float v : a) worst = std::max(worst, std::abs(v));
+  return worst;
+}
+
+// The NDF of the shipped bundle (sdk/models/roam_default.roam). False, with a message saying
+// the test is skipped, when the file is absent; a file that is present must load.
+inline bool LoadShippedNdf(ndf::NdfModel* model) {
+  const std::string path = SdkPath("models/roam_default.roam");
+  if (!std::filesystem::exists(path)) {
+    MESSAGE("skipped: no trained model shipped yet (" << path << ")");
+    return false;
+  }
+  bundle::ModelBundle file;
+  const Status read = bundle::ReadBundleFile(path, &file);
+  REQUIRE_MESSAGE(read.ok(), read.message);
+  const bundle::ModelData* data = nullptr;
+  REQUIRE(file.GetModelByKind("ndf", &data).ok());
+  const Status loaded = ndf::LoadNdfModel(*data, model);
+  REQUIRE_MESSAGE(loaded.ok(), loaded.message);
+  return true;
 }
 
 }  // namespace roam::test

@@ -1,5 +1,7 @@
 #include "ndf/ndf_export.h"
 
+#include "geometry/farthest_point_sampling.h"
+
 namespace roam::train {
 namespace {
 
@@ -37,7 +39,9 @@ bundle::ModelData NdfModelData(NdfNet& net, const std::string& name) {
   m.config.SetInt("decoder_blocks", s.decoder_blocks);
   m.config.SetFloat("leaky_slope", s.leaky_slope);
   m.config.SetString("normalisation", "mean_distance");
-  if (s.latent_normalisation) m.config.SetInt("latent_normalisation", 1);
+  m.config.SetInt("encode_points", s.encode_points);
+  m.config.SetInt("pooled_normalisation", s.pooled_normalisation ? 1 : 0);
+  m.config.SetInt("latent_normalisation", s.latent_normalisation ? 1 : 0);
   for (const auto& [tensor_name, tensor] : net->NamedTensors()) m.tensors.push_back(ToTensorData(tensor_name, tensor));
   return m;
 }
@@ -55,10 +59,20 @@ bundle::ModelData NdfParityData(NdfNet& net, const sdk::OccupancyExample& exampl
   std::vector<math::Vec3> cloud_world, queries_world;
   for (const auto& p : example.cloud) cloud_world.push_back(example.norm.centre + example.norm.scale * p);
   for (const auto& p : queries) queries_world.push_back(example.norm.centre + example.norm.scale * p);
+  // The runtime's farthest-point reduction, on the same world floats, then its normalisation.
+  std::vector<math::Vec3> encoded = cloud_world;
+  const int64_t keep = net->sizes.encode_points;
+  if (keep > 0 && static_cast<int64_t>(cloud_world.size()) > keep) {
+    std::vector<int> index(static_cast<size_t>(keep));
+    std::vector<float> scratch(cloud_world.size());
+    FarthestPointSample(cloud_world, static_cast<int>(keep), index, scratch);
+    encoded.clear();
+    for (const int i : index) encoded.push_back(cloud_world[i]);
+  }
   ndf::Normalisation norm;
-  (void)ndf::ComputeNormalisation(cloud_world, &norm);  // a training example is never degenerate
+  (void)ndf::ComputeNormalisation(encoded, &norm);  // a training example is never degenerate
   std::vector<math::Vec3> cloud_n, queries_n;
-  for (const auto& p : cloud_world) cloud_n.push_back(norm.Apply(p));
+  for (const auto& p : encoded) cloud_n.push_back(norm.Apply(p));
   for (const auto& p : queries_world) queries_n.push_back(norm.Apply(p));
   const torch::Tensor cloud = PointsTensor(cloud_n).unsqueeze(0);
   const torch::Tensor q = PointsTensor(queries_n).unsqueeze(0);

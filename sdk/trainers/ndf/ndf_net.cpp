@@ -64,7 +64,9 @@ torch::Tensor NdfNetImpl::Encode(const torch::Tensor& cloud) {
       torch::stack({neighbours - centre, centre, torch::cross(neighbours, centre, -1)}, /*dim=*/-1).permute({3, 0, 1, 2, 4});
   torch::Tensor f = pos->forward(edge.contiguous()).mean(3);  // (3, B, N, C)
   for (auto& block : blocks) {
-    const torch::Tensor pooled = f.mean(2, true).expand_as(f);
+    torch::Tensor pooled = f.mean(2, true);  // (3, B, 1, C)
+    if (sizes.pooled_normalisation) pooled = pooled / (pooled.norm(2, 0, true).mean(-1, true) + 1e-6);
+    pooled = pooled.expand_as(f);
     f = block->forward(torch::cat({f, pooled}, -1));
   }
   torch::Tensor z = VnLinear(out_W, f.mean(2)).permute({1, 2, 0}).contiguous();  // (B, K, 3)

@@ -11,9 +11,10 @@ namespace roam::train {
 struct NdfSizes {
   int64_t knn_k = 16, channels = 32, encoder_blocks = 3, latent = 64, hidden = 128, decoder_blocks = 5;
   double leaky_slope = 0.2;
-  // Experimental, off by default and not in docs/ndf.md: divide the latent by its mean
-  // vector norm (rotation invariant). The runtime refuses models trained with it.
+  // Divide the latent by its mean vector norm (rotation invariant), docs/ndf.md §4.
   bool latent_normalisation = false;
+  bool pooled_normalisation = false;  // divide each pooled G by its mean channel norm
+  int64_t encode_points = 0;          // clouds are reduced to this many points by farthest-point sampling (0: all)
 };
 
 // VN-LeakyReLU layer: feature weights W and direction weights U (both c_out x c_in, no bias:

@@ -5,7 +5,12 @@
 //                  [--points 1024] [--queries 2048] [--lr 1e-3] [--seed 1]
 //                  [--checkpoint FILE] [--resume] [--minutes M] [--real-seats DIR]
 //                  [--eval-every 250] [--eval-shapes 64] [--train-shapes N]
-//                  [--near-sigma-narrow 0.005] [--eval-points N]
+//                  [--near-sigma-narrow 0.005] [--near-sigma-wide 0.025] [--knn-k 16]
+//                  [--pooled-normalisation] [--latent-normalisation]
+//                  [--random-subset [--eval-points N]]
+// Clouds are reduced to --points by farthest-point sampling, as the runtime does with the
+// model's `encode_points`; --random-subset draws a random subset each step instead (and the
+// model then encodes every point). The shipped model's command line is in docs/ndf-model-card.md.
 // The bundle holds the model (kind "ndf") and parity vectors (kind "ndf_parity") computed
 // here by libtorch, which the Eigen runtime's tests reproduce.
 #include <torch/torch.h>
@@ -47,7 +52,11 @@ struct Options {
   int eval_shapes = 64;
   int eval_points = 0;  // 0: encode validation clouds whole; N: subsample to N like training
   bool latent_normalisation = false;
+  bool pooled_normalisation = false;
+  int knn_k = 16;
+  Subset subset = Subset::kFarthestPoint;  // --random-subset: a random subset each step instead (not what the runtime does)
   float near_sigma_narrow = 0.005f;  // the narrow near-surface band (normalised units)
+  float near_sigma_wide = 0.025f;    // the wide near-surface band (normalised units)
   int64_t train_shapes = 0;  // 0: a fresh shape every draw; N: cycle through N shapes (N = 1 overfits one)
 };
 
@@ -58,6 +67,8 @@ bool ParseOptions(int argc, char** argv, Options* o) {
     const char* v = nullptr;
     if (a == "--resume") { o->resume = true; continue; }
     if (a == "--latent-normalisation") { o->latent_normalisation = true; continue; }
+    if (a == "--pooled-normalisation") { o->pooled_normalisation = true; continue; }
+    if (a == "--random-subset") { o->subset = Subset::kRandom; continue; }
     if (!(v = next())) { std::fprintf(stderr, "%s needs a value\n", a.c_str()); return false; }
     if (a == "--steps") o->steps = std::atoll(v);
     else if (a == "--batch") o->batch = std::atoi(v);
@@ -75,9 +86,11 @@ bool ParseOptions(int argc, char** argv, Options* o) {
     else if (a == "--eval-points") o->eval_points = std::atoi(v);
     else if (a == "--train-shapes") o->train_shapes = std::atoll(v);
     else if (a == "--near-sigma-narrow") o->near_sigma_narrow = static_cast<float>(std::atof(v));
+    else if (a == "--knn-k") o->knn_k = std::atoi(v);
+    else if (a == "--near-sigma-wide") o->near_sigma_wide = static_cast<float>(std::atof(v));
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return false; }
   }
-  if (o->batch < 1 || o->points < 16 || o->queries < 1 || o->steps < 0 || !(o->lr > 0)) {
+  if (o->batch < 1 || o->points < 16 || o->knn_k < 1 || o->knn_k > o->points || o->queries < 1 || o->steps < 0 || !(o->lr > 0)) {
     std::fprintf(stderr, "bad option values\n");
     return false;
   }
@@ -89,6 +102,7 @@ sdk::ExampleOptions ExampleOptionsFor(const Options& o, sdk::ExampleRotation rot
   e.query_count = o.queries;
   e.rotation = rotation;
   e.near_sigma_narrow = o.near_sigma_narrow;
+  e.near_sigma_wide = o.near_sigma_wide;
   e.cloud.min_count = std::max(o.points, e.cloud.min_count);
   e.cloud.max_count = std::max(e.cloud.min_count, e.cloud.max_count);
   return e;
@@ -96,27 +110,42 @@ sdk::ExampleOptions ExampleOptionsFor(const Options& o, sdk::ExampleRotation rot
 
 // IoU over all queries of a set (sum of intersections / sum of unions), accuracy, and the
 // accuracy of always answering "empty" — accuracy alone says little for a sparse target.
+// `uniform_iou` counts only the uniform queries: the volumetric IoU of occupancy networks.
 struct Metrics {
-  double iou = 0, accuracy = 0, empty_baseline = 0;
+  double iou = 0, accuracy = 0, empty_baseline = 0, uniform_iou = 0;
+  double latent_spread = 0;  // mean sigma_3 / sigma_1 of the K x 3 latent; near 0: a flat latent
 };
 
 Metrics Evaluate(NdfNet& net, const std::vector<sdk::OccupancyExample>& examples, int points) {
   torch::NoGradGuard no_grad;
   net->eval();
-  double intersection = 0, union_ = 0, correct = 0, empty = 0, total = 0;
+  double intersection = 0, union_ = 0, correct = 0, empty = 0, total = 0, spread = 0;
+  double uniform_intersection = 0, uniform_union = 0;
   for (const auto& e : examples) {
     const int count = points > 0 ? std::min(points, static_cast<int>(e.cloud.size())) : static_cast<int>(e.cloud.size());
     const NdfBatch b = StackExamples({e}, count, e.seed);
-    const torch::Tensor predicted = net->Decode(net->Encode(b.cloud), b.queries) > 0;
+    const torch::Tensor latent = net->Encode(b.cloud);
+    const torch::Tensor sv = torch::linalg_svdvals(latent[0]);
+    spread += (sv[2] / sv[0].clamp_min(1e-12)).item<double>();
+    const torch::Tensor predicted = net->Decode(latent, b.queries) > 0;
     const torch::Tensor truth = b.labels > 0.5;
     intersection += (predicted & truth).sum().item<double>();
     union_ += (predicted | truth).sum().item<double>();
     correct += (predicted == truth).sum().item<double>();
     empty += (~truth).sum().item<double>();
     total += static_cast<double>(truth.numel());
+    const torch::Tensor uniform_predicted = predicted.slice(1, e.near_query_count), uniform_truth = truth.slice(1, e.near_query_count);
+    uniform_intersection += (uniform_predicted & uniform_truth).sum().item<double>();
+    uniform_union += (uniform_predicted | uniform_truth).sum().item<double>();
   }
   net->train();
-  return {union_ > 0 ? intersection / union_ : 1.0, correct / total, empty / total};
+  Metrics m;
+  m.iou = union_ > 0 ? intersection / union_ : 1.0;
+  m.accuracy = correct / total;
+  m.empty_baseline = empty / total;
+  m.uniform_iou = uniform_union > 0 ? uniform_intersection / uniform_union : 1.0;
+  m.latent_spread = spread / static_cast<double>(examples.size());
+  return m;
 }
 
 Status ProceduralSet(const Options& o, sdk::SeedSplit split, int count, std::vector<sdk::OccupancyExample>* out) {
@@ -176,6 +205,7 @@ void AddMetrics(bundle::Config* metadata, const std::string& prefix, const Metri
   metadata->SetFloat(prefix + "_iou", m.iou);
   metadata->SetFloat(prefix + "_accuracy", m.accuracy);
   metadata->SetFloat(prefix + "_empty_baseline", m.empty_baseline);
+  metadata->SetFloat(prefix + "_uniform_iou", m.uniform_iou);
 }
 
 int Run(const Options& o) {
@@ -183,6 +213,10 @@ int Run(const Options& o) {
   torch::set_num_threads(2);  // Debian's libtorch defaults to 1
   NdfSizes sizes;
   sizes.latent_normalisation = o.latent_normalisation;
+  sizes.pooled_normalisation = o.pooled_normalisation;
+  sizes.knn_k = o.knn_k;
+  // The runtime reduces clouds the same way; with --random-subset it encodes every point.
+  sizes.encode_points = o.subset == Subset::kFarthestPoint ? o.points : 0;
   NdfNet net{sizes};
   torch::optim::Adam adam(net->parameters(), torch::optim::AdamOptions(o.lr));
 
@@ -204,6 +238,9 @@ int Run(const Options& o) {
     }
   }
 
+  // Validation encodes what the runtime would: the farthest-point subset of --points, or
+  // (--random-subset) every point unless --eval-points says otherwise.
+  const int eval_points = o.subset == Subset::kFarthestPoint ? o.points : o.eval_points;
   ProgressBar progress(step, o.steps);
   double loss_ema = 0, acc_ema = 0;
   std::vector<sdk::OccupancyExample> examples(o.batch);
@@ -220,7 +257,7 @@ int Run(const Options& o) {
         return 1;
       }
     }
-    const NdfBatch batch = StackExamples(examples, o.points, o.seed * 7919 + step);
+    const NdfBatch batch = StackExamples(examples, o.points, o.seed * 7919 + step, o.subset);
     const auto t1 = std::chrono::steady_clock::now();
     for (auto& group : adam.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(LearningRate(o, step));
     const torch::Tensor logits = net->Decode(net->Encode(batch.cloud), batch.queries);
@@ -241,9 +278,9 @@ int Run(const Options& o) {
 
     const bool out_of_time = o.minutes > 0 && progress.ElapsedSeconds() > o.minutes * 60.0;
     if ((step + 1) % o.eval_every == 0 || step + 1 == o.steps || out_of_time) {
-      const Metrics m = Evaluate(net, validation, o.eval_points);
-      std::fprintf(stderr, "\nstep %lld: validation IoU %.4f, accuracy %.4f (all-empty %.4f)\n",
-                   static_cast<long long>(step + 1), m.iou, m.accuracy, m.empty_baseline);
+      const Metrics m = Evaluate(net, validation, eval_points);
+      std::fprintf(stderr, "\nstep %lld: validation IoU %.4f (uniform queries %.4f), accuracy %.4f (all-empty %.4f), latent spread %.3f\n",
+                   static_cast<long long>(step + 1), m.iou, m.uniform_iou, m.accuracy, m.empty_baseline, m.latent_spread);
       if (!o.checkpoint.empty()) SaveCheckpoint(o.checkpoint, net, adam, step + 1);
     }
     if (out_of_time) {
@@ -254,14 +291,25 @@ int Run(const Options& o) {
   }
   progress.Finish();
 
-  const Metrics val = Evaluate(net, validation, o.eval_points);
-  std::printf("validation (%d procedural seats): IoU %.4f, accuracy %.4f, all-empty %.4f\n", o.eval_shapes, val.iou,
-              val.accuracy, val.empty_baseline);
-  Metrics real_metrics;
+  const Metrics val = Evaluate(net, validation, eval_points);
+  std::printf("validation (%d procedural seats): IoU %.4f (uniform queries %.4f), accuracy %.4f, all-empty %.4f\n",
+              o.eval_shapes, val.iou, val.uniform_iou, val.accuracy, val.empty_baseline);
+  // Also with every point of each cloud, as a host would pass it (the runtime encodes what it gets).
+  const bool also_whole = o.subset == Subset::kRandom && eval_points > 0;
+  const Metrics whole = also_whole ? Evaluate(net, validation, 0) : val;
+  if (also_whole) {
+    std::printf("validation, whole clouds: IoU %.4f (uniform queries %.4f), accuracy %.4f\n", whole.iou, whole.uniform_iou, whole.accuracy);
+  }
+  Metrics real_metrics, real_whole;
   if (!real.empty()) {
-    real_metrics = Evaluate(net, real, o.eval_points);
-    std::printf("real seats (%zu meshes): IoU %.4f, accuracy %.4f, all-empty %.4f\n", real.size(), real_metrics.iou,
-                real_metrics.accuracy, real_metrics.empty_baseline);
+    real_metrics = Evaluate(net, real, eval_points);
+    std::printf("real seats (%zu meshes): IoU %.4f (uniform queries %.4f), accuracy %.4f, all-empty %.4f\n", real.size(),
+                real_metrics.iou, real_metrics.uniform_iou, real_metrics.accuracy, real_metrics.empty_baseline);
+    real_whole = also_whole ? Evaluate(net, real, 0) : real_metrics;
+    if (also_whole) {
+      std::printf("real seats, whole clouds: IoU %.4f (uniform queries %.4f), accuracy %.4f\n", real_whole.iou, real_whole.uniform_iou,
+                  real_whole.accuracy);
+    }
   }
 
   bundle::ModelBundle out;
@@ -275,8 +323,17 @@ int Run(const Options& o) {
   model.metadata.SetInt("queries", o.queries);
   model.metadata.SetFloat("lr", o.lr);
   model.metadata.SetFloat("minutes", progress.ElapsedSeconds() / 60.0);
+  model.metadata.SetInt("eval_points", eval_points);
+  model.metadata.SetInt("pooled_normalisation", o.pooled_normalisation ? 1 : 0);
+  model.metadata.SetInt("latent_normalisation", o.latent_normalisation ? 1 : 0);
+  model.metadata.SetFloat("near_sigma_narrow", o.near_sigma_narrow);
+  model.metadata.SetFloat("near_sigma_wide", o.near_sigma_wide);
   AddMetrics(&model.metadata, "validation", val);
-  if (!real.empty()) AddMetrics(&model.metadata, "real_seats", real_metrics);
+  AddMetrics(&model.metadata, "validation_whole_cloud", whole);
+  if (!real.empty()) {
+    AddMetrics(&model.metadata, "real_seats", real_metrics);
+    AddMetrics(&model.metadata, "real_seats_whole_cloud", real_whole);
+  }
   out.models.push_back(std::move(model));
   out.models.push_back(NdfParityData(net, validation.front(), 64));
 
