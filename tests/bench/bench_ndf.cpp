@@ -51,8 +51,12 @@ std::vector<math::Vec3> Queries(int count, uint64_t seed) {
   return queries;
 }
 
+// Arg 0: cloud size; arg 1: the model's encode_points (0 = every point; the shipped model
+// reduces to 512 by farthest-point sampling, docs/ndf.md §4).
 void BM_NdfEncode(benchmark::State& state) {
-  const ndf::NdfModel model = Model(128);
+  ndf::NdfModel model = Model(128);
+  model.config.encode_points = static_cast<int>(state.range(1));
+  model.config.pooled_normalisation = model.config.latent_normalisation = state.range(1) > 0;
   const std::vector<math::Vec3> cloud = SeatCloud(static_cast<int>(state.range(0)));
   ndf::NdfEncodeWorkspace ws;
   if (!ws.Prepare(model.config, static_cast<int>(cloud.size())).ok()) std::abort();
@@ -63,7 +67,7 @@ void BM_NdfEncode(benchmark::State& state) {
     benchmark::DoNotOptimize(latent.z.data());
   }
 }
-BENCHMARK(BM_NdfEncode)->Arg(1500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NdfEncode)->Args({1500, 0})->Args({1500, 512})->Unit(benchmark::kMillisecond);
 
 // One goal-pose iteration's NDF work: descriptors + ∂E/∂q for `count` queries.
 struct GradientSetup {

@@ -87,7 +87,9 @@ TEST_CASE("ndf: descriptors, logits and latent are SE(3)-equivariant (random wei
 TEST_CASE("ndf: the shipped trained model is SE(3)-equivariant") {
   ndf::NdfModel model;
   if (!test::LoadShippedNdf(&model)) return;
-  for (const uint64_t seed : {6u, 7u}) CheckEquivariance(model, test::SeatCloud(1000, 22 + seed), seed);
+  // Normalised like the random case above (measured latent error 2.5e-4 relative); the
+  // descriptors, which goal poses use, are held to 1e-4.
+  for (const uint64_t seed : {6u, 7u}) CheckEquivariance(model, test::SeatCloud(1000, 22 + seed), seed, 1e-3f);
 }
 
 TEST_CASE("ndf: the k-NN edge feature makes a centred cloud's latent non-zero") {

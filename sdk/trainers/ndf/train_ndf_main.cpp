@@ -1,18 +1,18 @@
 // roam-train-ndf: trains the object descriptor field (docs/ndf.md) on procedural seats
-// (sdk/seats) with libtorch and writes it into a model bundle.
+// (sdk/seats) with libtorch and writes it into a model bundle. Defaults in brackets are the
+// shipped model's recipe; its exact command line is in docs/ndf-model-card.md.
 //
-//   roam-train-ndf --out sdk/models/roam_default.roam [--steps 6000] [--batch 16]
-//                  [--points 1024] [--queries 2048] [--lr 1e-3] [--seed 1]
-//                  [--checkpoint FILE] [--resume] [--minutes M] [--real-seats DIR]
-//                  [--eval-every 250] [--eval-shapes 64] [--train-shapes N]
-//                  [--near-sigma-narrow 0.005] [--near-sigma-wide 0.025] [--knn-k 16]
-//                  [--pooled-normalisation] [--latent-normalisation]
+//   roam-train-ndf --out FILE.roam [--steps 4500] [--batch 8] [--points 512] [--queries 2048]
+//                  [--lr 3e-3] [--lr-min 1e-5] [--seed 1] [--checkpoint FILE] [--resume]
+//                  [--minutes M] [--real-seats DIR] [--eval-every 250] [--eval-shapes 64]
+//                  [--train-shapes N] [--near-sigma-narrow 0.025] [--near-sigma-wide 0.1]
+//                  [--knn-k 16] [--no-pooled-normalisation] [--no-latent-normalisation]
 //                  [--random-subset [--eval-points N]]
 // Clouds are reduced to --points by farthest-point sampling, as the runtime does with the
 // model's `encode_points`; --random-subset draws a random subset each step instead (and the
-// model then encodes every point). The shipped model's command line is in docs/ndf-model-card.md.
-// The bundle holds the model (kind "ndf") and parity vectors (kind "ndf_parity") computed
-// here by libtorch, which the Eigen runtime's tests reproduce.
+// model then encodes every point). --train-shapes 1 overfits one seat: a cheap check of a
+// recipe change. The bundle holds the model (kind "ndf") and parity vectors (kind
+// "ndf_parity") computed here by libtorch, which the Eigen runtime's tests reproduce.
 #include <torch/torch.h>
 
 #include <chrono>
@@ -35,12 +35,13 @@
 namespace roam::train {
 namespace {
 
+// Defaults are the shipped model's recipe (docs/ndf-model-card.md).
 struct Options {
-  int64_t steps = 6000;
-  int batch = 16;
-  int points = 1024;
+  int64_t steps = 4500;
+  int batch = 8;
+  int points = 512;
   int queries = 2048;
-  double lr = 1e-3;
+  double lr = 3e-3;
   double lr_min = 1e-5;
   uint64_t seed = 1;
   std::string checkpoint;
@@ -51,12 +52,12 @@ struct Options {
   int eval_every = 250;
   int eval_shapes = 64;
   int eval_points = 0;  // 0: encode validation clouds whole; N: subsample to N like training
-  bool latent_normalisation = false;
-  bool pooled_normalisation = false;
+  bool latent_normalisation = true;
+  bool pooled_normalisation = true;
   int knn_k = 16;
   Subset subset = Subset::kFarthestPoint;  // --random-subset: a random subset each step instead (not what the runtime does)
-  float near_sigma_narrow = 0.005f;  // the narrow near-surface band (normalised units)
-  float near_sigma_wide = 0.025f;    // the wide near-surface band (normalised units)
+  float near_sigma_narrow = 0.025f;  // the narrow near-surface band (normalised units)
+  float near_sigma_wide = 0.1f;      // the wide near-surface band (normalised units)
   int64_t train_shapes = 0;  // 0: a fresh shape every draw; N: cycle through N shapes (N = 1 overfits one)
 };
 
@@ -68,6 +69,8 @@ bool ParseOptions(int argc, char** argv, Options* o) {
     if (a == "--resume") { o->resume = true; continue; }
     if (a == "--latent-normalisation") { o->latent_normalisation = true; continue; }
     if (a == "--pooled-normalisation") { o->pooled_normalisation = true; continue; }
+    if (a == "--no-latent-normalisation") { o->latent_normalisation = false; continue; }
+    if (a == "--no-pooled-normalisation") { o->pooled_normalisation = false; continue; }
     if (a == "--random-subset") { o->subset = Subset::kRandom; continue; }
     if (!(v = next())) { std::fprintf(stderr, "%s needs a value\n", a.c_str()); return false; }
     if (a == "--steps") o->steps = std::atoll(v);
