@@ -52,7 +52,7 @@ bool PoseGradientJob::Validate() const {
   if (skeleton == nullptr || root_translation_gradient == nullptr) return false;
   const size_t n = static_cast<size_t>(skeleton->JointCount());
   return n > 0 && world_rotations.size() == n && world_positions.size() == n && position_gradients.size() == n &&
-         rotation_gradients.size() == n && scratch.size() >= 2 * n;
+         rotation_gradients.size() == n && scratch.size() >= 2 * n && (attached_moments.empty() || attached_moments.size() == n);
 }
 
 bool PoseGradientJob::Run() const {
@@ -60,11 +60,14 @@ bool PoseGradientJob::Run() const {
   const int n = skeleton->JointCount();
   // For joint j: dE/d(delta_j) = R_j^T * sum_{k in subtree(j)} (p_k - p_j) x g_k
   //            = R_j^T * (M_j - p_j x S_j), with S_j = sum g_k and M_j = sum p_k x g_k.
+  // An attached point p = p_k + r adds p x g = p_k x g + r x g: its g is already in g_k, its
+  // moment r x g arrives in attached_moments[k].
   std::span<math::Vec3> sum_g = scratch.first(n);
   std::span<math::Vec3> sum_pxg = scratch.subspan(n, n);
   for (int k = 0; k < n; ++k) {
     sum_g[k] = position_gradients[k];
     sum_pxg[k] = world_positions[k].cross(position_gradients[k]);
+    if (!attached_moments.empty()) sum_pxg[k] += attached_moments[k];
   }
   for (int k = n - 1; k > 0; --k) {  // children come after parents: fold subtrees upward
     const int parent = skeleton->parents[k];

@@ -37,6 +37,11 @@ struct PoseGradientJob {
   std::span<math::Vec3> rotation_gradients;       // out: dE/d(delta_j) per joint, local frame
   math::Vec3* root_translation_gradient = nullptr; // out
   std::span<math::Vec3> scratch;                  // two per joint (subtree sums)
+  // Optional, one per joint: for points rigidly attached to joint k (p = p_k + R_k o, such as
+  // the goal-pose query points around a joint), add each point's dE/dp into
+  // position_gradients[k] and its moment (p - p_k) x dE/dp into attached_moments[k]. Empty:
+  // no attached points.
+  std::span<const math::Vec3> attached_moments;
 
   bool Validate() const;
   bool Run() const;

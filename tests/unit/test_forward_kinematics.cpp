@@ -153,3 +153,78 @@ TEST_CASE("pose gradient equals J^T g and matches finite differences of the ener
     }
   }
 }
+
+// Points rigidly attached to joints (p = p_k + R_k o, the goal-pose query points): their
+// gradients folded in through attached_moments must match finite differences of
+// E = sum_i |p_i - t_i|² over every pose parameter.
+TEST_CASE("pose gradient with points attached to joints matches finite differences") {
+  const PoseSample pose = RandomPose(17);
+  const int n = kCanonicalJointCount;
+  struct Attached {
+    int joint;
+    Vec3 offset, target;
+  };
+  std::mt19937 rng(3);
+  std::normal_distribution<float> normal(0.0f, 0.15f);
+  std::vector<Attached> points;
+  for (int i = 0; i < 60; ++i) points.push_back({i % n, Vec3(normal(rng), normal(rng), normal(rng)), Vec3(normal(rng), 1.0f + normal(rng), normal(rng))});
+  auto world_points = [&](const PoseSample& p) {
+    std::vector<Quat> world;
+    const auto pos = Positions(p, &world);
+    std::vector<Vec3> out;
+    for (const auto& a : points) out.push_back(pos[a.joint] + world[a.joint] * a.offset);
+    return out;
+  };
+  auto energy = [&](const PoseSample& p) {
+    const auto wp = world_points(p);
+    float e = 0;
+    for (size_t i = 0; i < wp.size(); ++i) e += (wp[i] - points[i].target).squaredNorm();
+    return e;
+  };
+
+  std::vector<Quat> world;
+  const auto pos = Positions(pose, &world);
+  const auto wp = world_points(pose);
+  std::vector<Vec3> g(n, Vec3::Zero()), moments(n, Vec3::Zero()), rot_grad(n), scratch(2 * n);
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Vec3 gi = 2.0f * (wp[i] - points[i].target);
+    g[points[i].joint] += gi;
+    moments[points[i].joint] += (wp[i] - pos[points[i].joint]).cross(gi);
+  }
+  Vec3 root_grad;
+  PoseGradientJob job{&CanonicalSkeleton(), world, pos, g, rot_grad, &root_grad, scratch, moments};
+  REQUIRE(job.Run());
+
+  const float h = 1e-3f;
+  float worst = 0.0f, largest = 0.0f;
+  for (int c = 0; c < 3 + 3 * n; ++c) {
+    PoseSample plus = pose, minus = pose;
+    float analytic = 0.0f;
+    if (c < 3) {
+      plus.root[c] += h;
+      minus.root[c] -= h;
+      analytic = root_grad[c];
+    } else {
+      const int j = (c - 3) / 3, a = (c - 3) % 3;
+      plus.local[j] = pose.local[j] * math::QuatFromRotationVector(Vec3::Unit(a) * h);
+      minus.local[j] = pose.local[j] * math::QuatFromRotationVector(-Vec3::Unit(a) * h);
+      analytic = rot_grad[j][a];
+    }
+    const float fd = (energy(plus) - energy(minus)) / (2 * h);
+    worst = std::max(worst, std::abs(fd - analytic));
+    largest = std::max(largest, std::abs(analytic));
+  }
+  MESSAGE("attached points: worst |FD - analytic| " << worst << " of largest component " << largest);
+  CHECK(largest > 1.0f);  // the energy really depends on the pose
+  CHECK(worst < 2e-3f * largest);
+  // Without the moments the rotation gradients are wrong: the check above can fail.
+  const std::vector<Vec3> with_moments = rot_grad;
+  PoseGradientJob without{&CanonicalSkeleton(), world, pos, g, rot_grad, &root_grad, scratch};
+  REQUIRE(without.Run());
+  float change = 0.0f;
+  for (int j = 0; j < n; ++j) change = std::max(change, (rot_grad[j] - with_moments[j]).norm());
+  CHECK(change > 0.1f * largest);
+  // A moments span of the wrong size is refused.
+  std::vector<Vec3> short_moments(n - 1);
+  CHECK_FALSE(PoseGradientJob{&CanonicalSkeleton(), world, pos, g, rot_grad, &root_grad, scratch, short_moments}.Validate());
+}
