@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "gps/spd_energy.h"
 #include "test_ndf_support.h"
 
 #if defined(__has_feature)
@@ -175,6 +176,26 @@ TEST_CASE("ndf alloc: encode, evaluate and gradient allocate nothing after warm-
     config.pooled_normalisation = config.latent_normalisation = true;
     CheckNoAllocations(config);
   }
+}
+
+TEST_CASE("ndf alloc: one goal-pose energy + gradient evaluation allocates nothing after Prepare") {
+  const ndf::NdfModel model = test::RandomModel(5);
+  const ndf::ObjectLatent object = test::Encode(model, test::SeatCloud(600, 3));
+  std::vector<gps::SpdQuery> queries;
+  REQUIRE(gps::BuildSpdQueries(CanonicalSkeleton(), {}, object.norm.scale, &queries).ok());
+  gps::SpdPose pose;
+  pose.root_translation = math::Vec3(0.0f, 0.6f, 0.0f);
+  std::vector<float> reference;
+  const Status described = gps::ComputeSpdDescriptors(model, object, queries, pose, &reference);
+  REQUIRE_MESSAGE(described.ok(), described.message);
+  gps::SpdEnergy energy;
+  REQUIRE(energy.Prepare(&model, &object, queries, reference).ok());
+  pose.rotations[kSpine].x() = 0.2f;
+  gps::SpdTerms terms;
+  gps::SpdPose gradient;
+  REQUIRE(energy.Evaluate(pose, {}, &terms, &gradient).ok());  // warm-up
+  CHECK(CountAllocations([&] { REQUIRE(energy.Evaluate(pose, {}, &terms, &gradient).ok()); }) == 0);
+  CHECK(terms.descriptor > 0.0f);
 }
 
 }  // namespace

@@ -1,0 +1,113 @@
+// SPD energy (runtime/gps/spd_energy.h) with a random-weight NDF on a chair cloud: zero at the
+// reference pose on the reference object, larger elsewhere, and its analytic gradient agrees
+// with finite differences along random directions of all pose parameters.
+#include <doctest/doctest.h>
+
+#include <random>
+#include <vector>
+
+#include "gps/spd_energy.h"
+#include "math/rotation.h"
+#include "test_ndf_support.h"
+
+namespace roam {
+namespace {
+
+using math::Vec3;
+
+struct Setup {
+  ndf::NdfModel model = test::RandomModel(21);
+  ndf::ObjectLatent object;
+  std::vector<gps::SpdQuery> queries;
+  gps::SpdPose reference_pose;
+  std::vector<float> reference;
+  Setup() {
+    object = test::Encode(model, test::SeatCloud(800, 2));
+    gps::SpdQueryOptions options;
+    options.samples_per_group = 4;
+    REQUIRE(gps::BuildSpdQueries(CanonicalSkeleton(), options, object.norm.scale, &queries).ok());
+    std::mt19937 rng(6);
+    std::normal_distribution<float> n(0.0f, 0.3f);
+    reference_pose.root_translation = Vec3(0.0f, 0.55f, 0.05f);
+    for (auto& r : reference_pose.rotations) r = Vec3(n(rng), n(rng), n(rng));
+    REQUIRE(gps::ComputeSpdDescriptors(model, object, queries, reference_pose, &reference).ok());
+  }
+};
+
+gps::SpdPose Step(const gps::SpdPose& pose, const gps::SpdPose& direction, float h) {
+  gps::SpdPose out = pose;
+  out.root_translation += h * direction.root_translation;
+  for (int j = 0; j < kCanonicalJointCount; ++j) out.rotations[j] += h * direction.rotations[j];
+  return out;
+}
+
+float Dot(const gps::SpdPose& a, const gps::SpdPose& b) {
+  float d = a.root_translation.dot(b.root_translation);
+  for (int j = 0; j < kCanonicalJointCount; ++j) d += a.rotations[j].dot(b.rotations[j]);
+  return d;
+}
+
+TEST_CASE("SPD energy: zero at the reference, positive away from it, gradient matches finite differences") {
+  Setup s;
+  gps::SpdEnergy energy;
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference).ok());
+  gps::SpdWeights weights;
+  weights.group[kLeftLeg] = weights.group[kRightLeg] = 3.0f;  // the paper's knee weight
+  gps::SpdTerms at_reference;
+  REQUIRE(energy.Evaluate(s.reference_pose, weights, &at_reference, nullptr).ok());
+  CHECK(at_reference.descriptor == doctest::Approx(0.0f).scale(1.0f).epsilon(1e-4));
+
+  std::mt19937 rng(11);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  auto random_direction = [&] {
+    gps::SpdPose d;
+    d.root_translation = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+    for (auto& r : d.rotations) r = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+    return d;
+  };
+  const gps::SpdPose pose = Step(s.reference_pose, random_direction(), 1.0f);  // ~6 cm and ~6° per joint away
+  gps::SpdTerms terms;
+  gps::SpdPose gradient;
+  REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok());
+  CHECK(terms.descriptor > 1.0f);
+  const float h = 2e-3f;
+  for (int trial = 0; trial < 4; ++trial) {
+    const gps::SpdPose d = random_direction();
+    gps::SpdTerms plus, minus;
+    REQUIRE(energy.Evaluate(Step(pose, d, h), weights, &plus, nullptr).ok());
+    REQUIRE(energy.Evaluate(Step(pose, d, -h), weights, &minus, nullptr).ok());
+    const float fd = (plus.Total() - minus.Total()) / (2.0f * h);
+    const float analytic = Dot(gradient, d);
+    MESSAGE("direction " << trial << ": finite difference " << fd << ", analytic " << analytic << " (E_d " << terms.descriptor << ")");
+    CHECK(std::abs(fd - analytic) <= 0.01f * std::abs(analytic) + 1e-2f);
+  }
+}
+
+TEST_CASE("SPD energy: the floor term pushes joints up, and bad input is refused") {
+  Setup s;
+  gps::SpdEnergy energy;
+  gps::SpdTerms terms;
+  CHECK(energy.Evaluate(s.reference_pose, {}, &terms, nullptr).code == ROAM_ERROR_INVALID_ARGUMENT);  // before Prepare
+  CHECK(energy.Prepare(&s.model, &s.object, s.queries, std::span<const float>(s.reference).first(10)).code == ROAM_ERROR_INVALID_ARGUMENT);
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference).ok());
+  gps::SpdWeights weights;
+  weights.floor = 5.0f;
+  weights.floor_height = 0.3f;  // above the toes of a pose whose root is at 0.55 m
+  gps::SpdPose gradient;
+  REQUIRE(energy.Evaluate(s.reference_pose, weights, &terms, &gradient).ok());
+  CHECK(terms.floor > 0.0f);
+  gps::SpdWeights no_floor = weights;
+  no_floor.floor = 0.0f;
+  gps::SpdPose gradient_without;
+  gps::SpdTerms without;
+  REQUIRE(energy.Evaluate(s.reference_pose, no_floor, &without, &gradient_without).ok());
+  CHECK(without.floor == 0.0f);
+  // Raising the body lowers the floor term: its root-translation gradient points down.
+  CHECK(gradient.root_translation.y() < gradient_without.root_translation.y());
+  gps::SpdPose bad = s.reference_pose;
+  bad.rotations[3].x() = NAN;
+  CHECK(energy.Evaluate(bad, weights, &terms, nullptr).code == ROAM_ERROR_INVALID_ARGUMENT);
+}
+
+}  // namespace
+}  // namespace roam
