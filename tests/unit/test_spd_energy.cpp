@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gps/spd_energy.h"
+#include "gps/spd_optimizer.h"
 #include "math/rotation.h"
 #include "test_ndf_support.h"
 
@@ -107,6 +108,55 @@ TEST_CASE("SPD energy: the floor term pushes joints up, and bad input is refused
   gps::SpdPose bad = s.reference_pose;
   bad.rotations[3].x() = NAN;
   CHECK(energy.Evaluate(bad, weights, &terms, nullptr).code == ROAM_ERROR_INVALID_ARGUMENT);
+}
+
+}  // namespace
+}  // namespace roam
+
+namespace roam {
+namespace {
+
+// With the reference object as the target, the reference pose is the global minimum
+// (E_d = 0); root-only Adam from a pose shifted by 6 cm and turned by 12° must find it again.
+TEST_CASE("SPD optimiser: the root stage recovers a rigidly displaced reference pose") {
+  Setup s;
+  gps::SpdEnergy energy;
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference).ok());
+  gps::SpdPose start = s.reference_pose;
+  start.root_translation += Vec3(0.04f, -0.02f, 0.04f);
+  const math::Quat turn(Eigen::AngleAxisf(0.21f, Vec3::UnitY()));
+  start.rotations[0] = math::RotationVectorFromQuat(turn * math::QuatFromRotationVector(start.rotations[0]));
+  gps::SpdOptimizerOptions options = gps::PaperSpdSchedule();
+  options.stages.resize(1);  // the root stage only
+  gps::SpdResult result;
+  REQUIRE(gps::OptimizeSpdPose(energy, start, options, &result).ok());
+  gps::SpdTerms before;
+  REQUIRE(energy.Evaluate(start, options.stages[0].weights, &before, nullptr).ok());
+  const float translation_error = (result.pose.root_translation - s.reference_pose.root_translation).norm();
+  const float angle_error = math::QuatFromRotationVector(result.pose.rotations[0])
+                                .angularDistance(math::QuatFromRotationVector(s.reference_pose.rotations[0]));
+  MESSAGE("root stage: energy " << before.Total() << " -> " << result.stage_energy[0] << ", translation error "
+                                << translation_error << " m (from 0.06), orientation error " << angle_error << " rad (from 0.21)");
+  CHECK(result.iterations == 250);
+  CHECK(result.stage_energy[0] < 0.2f * before.Total());
+  CHECK(translation_error < 0.02f);
+  CHECK(angle_error < 0.05f);
+  // Other joints never move in a root-only stage.
+  for (int j = 1; j < kCanonicalJointCount; ++j) CHECK((result.pose.rotations[j] - start.rotations[j]).norm() == 0.0f);
+}
+
+TEST_CASE("SPD optimiser refuses bad options") {
+  Setup s;
+  gps::SpdEnergy energy;
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference).ok());
+  gps::SpdResult result;
+  CHECK(gps::OptimizeSpdPose(energy, s.reference_pose, {}, &result).code == ROAM_ERROR_INVALID_ARGUMENT);
+  gps::SpdOptimizerOptions bad = gps::PaperSpdSchedule();
+  bad.translation_rate = NAN;
+  CHECK(gps::OptimizeSpdPose(energy, s.reference_pose, bad, &result).code == ROAM_ERROR_INVALID_ARGUMENT);
+  bad = gps::PaperSpdSchedule();
+  bad.stages[1].iterations = -1;
+  CHECK(gps::OptimizeSpdPose(energy, s.reference_pose, bad, &result).code == ROAM_ERROR_INVALID_ARGUMENT);
 }
 
 }  // namespace
