@@ -22,6 +22,15 @@ void RandomCircleDirection(Xoshiro256& rng, float* a, float* b) {
   }
 }
 
+// A uniform point on the side of a Y-axis tube of radius r, half-length hl, and its outward
+// normal: the side shared by cylinders and capsules.
+void SampleTubeSide(float r, float hl, Xoshiro256& rng, Vec3* p, Vec3* n) {
+  float a, b;
+  RandomCircleDirection(rng, &a, &b);
+  *p = Vec3(r * a, rng.Uniform(-hl, hl), r * b);
+  *n = Vec3(a, 0.0f, b);
+}
+
 Vec3 RandomSphereDirection(Xoshiro256& rng) {
   for (;;) {
     const Vec3 v(rng.Uniform(-1.0f, 1.0f), rng.Uniform(-1.0f, 1.0f), rng.Uniform(-1.0f, 1.0f));
@@ -218,10 +227,7 @@ void Primitive::SampleSurfacePoint(Xoshiro256& rng, Vec3* point, Vec3* normal) c
     case PrimitiveKind::kCylinder: {
       const float side = 4.0f * kPi * r * hl, caps = 2.0f * kPi * r * r;
       if (rng.UnitFloat() * (side + caps) < side) {
-        float a, b;
-        RandomCircleDirection(rng, &a, &b);
-        p = Vec3(r * a, rng.Uniform(-hl, hl), r * b);
-        n = Vec3(a, 0.0f, b);
+        SampleTubeSide(r, hl, rng, &p, &n);
       } else {
         float a, b;
         do {
@@ -237,10 +243,7 @@ void Primitive::SampleSurfacePoint(Xoshiro256& rng, Vec3* point, Vec3* normal) c
     case PrimitiveKind::kCapsule: {
       const float side = 4.0f * kPi * r * hl, ends = 4.0f * kPi * r * r;
       if (rng.UnitFloat() * (side + ends) < side) {
-        float a, b;
-        RandomCircleDirection(rng, &a, &b);
-        p = Vec3(r * a, rng.Uniform(-hl, hl), r * b);
-        n = Vec3(a, 0.0f, b);
+        SampleTubeSide(r, hl, rng, &p, &n);
       } else {
         n = RandomSphereDirection(rng);  // upper half of the sphere goes to the upper end
         p = r * n + Vec3(0.0f, n.y() >= 0.0f ? hl : -hl, 0.0f);
