@@ -6,6 +6,7 @@
 #include "math/rotation.h"
 #include "skeleton/canonical_skeleton.h"
 #include "skeleton/forward_kinematics.h"
+#include "test_pose_support.h"
 
 using namespace roam;
 using math::Quat;
@@ -13,32 +14,10 @@ using math::Vec3;
 
 namespace {
 
-struct PoseSample {
-  Vec3 root = Vec3(0.3f, 0.9f, -0.2f);
-  std::vector<Quat> local;
-};
-
-PoseSample RandomPose(uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> n(0.0f, 0.6f);
-  PoseSample p;
-  for (int j = 0; j < kCanonicalJointCount; ++j) p.local.push_back(math::QuatFromRotationVector(Vec3(n(rng), n(rng), n(rng))));
-  return p;
-}
-
-std::vector<Vec3> Positions(const PoseSample& p, std::vector<Quat>* world_out = nullptr) {
-  std::vector<Quat> world(kCanonicalJointCount);
-  std::vector<Vec3> pos(kCanonicalJointCount);
-  ForwardKinematicsJob fk;
-  fk.skeleton = &CanonicalSkeleton();
-  fk.root_translation = p.root;
-  fk.local_rotations = p.local;
-  fk.world_rotations = world;
-  fk.world_positions = pos;
-  REQUIRE(fk.Run());
-  if (world_out) *world_out = world;
-  return pos;
-}
+using test::Perturbed;
+using test::PoseSample;
+using test::Positions;
+using test::RandomPose;
 
 // A test energy with a known gradient: E = sum_k w_k . p_k, so dE/dp_k = w_k.
 std::vector<Vec3> EnergyWeights() {
@@ -101,16 +80,7 @@ TEST_CASE("dense position Jacobian matches central finite differences") {
   const float h = 1e-3f;
   float worst = 0;
   for (int c = 0; c < 3 + 3 * n; ++c) {
-    PoseSample plus = pose, minus = pose;
-    if (c < 3) {
-      plus.root[c] += h;
-      minus.root[c] -= h;
-    } else {
-      const int j = (c - 3) / 3, a = (c - 3) % 3;
-      plus.local[j] = pose.local[j] * math::QuatFromRotationVector(Vec3::Unit(a) * h);
-      minus.local[j] = pose.local[j] * math::QuatFromRotationVector(-Vec3::Unit(a) * h);
-    }
-    const auto pp = Positions(plus), pm = Positions(minus);
+    const auto pp = Positions(Perturbed(pose, c, h)), pm = Positions(Perturbed(pose, c, -h));
     for (int k = 0; k < n; ++k) {
       const Vec3 fd = (pp[k] - pm[k]) / (2 * h);
       worst = std::max(worst, (fd - J.block<3, 1>(3 * k, c)).norm());
@@ -195,25 +165,8 @@ TEST_CASE("pose gradient with points attached to joints matches finite differenc
   PoseGradientJob job{&CanonicalSkeleton(), world, pos, g, rot_grad, &root_grad, scratch, moments};
   REQUIRE(job.Run());
 
-  const float h = 1e-3f;
-  float worst = 0.0f, largest = 0.0f;
-  for (int c = 0; c < 3 + 3 * n; ++c) {
-    PoseSample plus = pose, minus = pose;
-    float analytic = 0.0f;
-    if (c < 3) {
-      plus.root[c] += h;
-      minus.root[c] -= h;
-      analytic = root_grad[c];
-    } else {
-      const int j = (c - 3) / 3, a = (c - 3) % 3;
-      plus.local[j] = pose.local[j] * math::QuatFromRotationVector(Vec3::Unit(a) * h);
-      minus.local[j] = pose.local[j] * math::QuatFromRotationVector(-Vec3::Unit(a) * h);
-      analytic = rot_grad[j][a];
-    }
-    const float fd = (energy(plus) - energy(minus)) / (2 * h);
-    worst = std::max(worst, std::abs(fd - analytic));
-    largest = std::max(largest, std::abs(analytic));
-  }
+  const test::GradientComparison fd = test::CompareWithFiniteDifferences(pose, energy, root_grad, rot_grad);
+  const float worst = static_cast<float>(fd.worst), largest = static_cast<float>(fd.largest);
   MESSAGE("attached points: worst |FD - analytic| " << worst << " of largest component " << largest);
   CHECK(largest > 1.0f);  // the energy really depends on the pose
   CHECK(worst < 2e-3f * largest);

@@ -10,6 +10,7 @@
 #include "math/rotation.h"
 #include "skeleton/canonical_skeleton.h"
 #include "skeleton/forward_kinematics.h"
+#include "test_pose_support.h"
 
 namespace roam {
 namespace {
@@ -17,30 +18,19 @@ namespace {
 using math::Quat;
 using math::Vec3;
 
-struct Pose {
-  Vec3 root = Vec3(0.1f, 0.9f, 0.3f);
-  std::vector<Quat> local;
-};
+using test::PoseSample;
 
-Pose RandomPose(uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<float> n(0.0f, 0.5f);
-  Pose p;
-  for (int j = 0; j < kCanonicalJointCount; ++j) p.local.push_back(math::QuatFromRotationVector(Vec3(n(rng), n(rng), n(rng))));
+// The tests' poses stand at this root, with rotation vectors of σ = 0.5 rad per component.
+PoseSample RandomPose(uint32_t seed) {
+  PoseSample p = test::RandomPose(seed, 0.5f);
+  p.root = Vec3(0.1f, 0.9f, 0.3f);
   return p;
 }
 
-void Fk(const Pose& p, std::vector<Quat>* world, std::vector<Vec3>* positions) {
-  world->resize(kCanonicalJointCount);
-  positions->resize(kCanonicalJointCount);
-  ForwardKinematicsJob fk{&CanonicalSkeleton(), p.root, p.local, {}, *world, *positions};
-  REQUIRE(fk.Run());
-}
-
-std::vector<Vec3> QueryPositions(const std::vector<gps::SpdQuery>& queries, const Pose& p) {
+std::vector<Vec3> QueryPositions(const std::vector<gps::SpdQuery>& queries, const PoseSample& p) {
   std::vector<Quat> world;
-  std::vector<Vec3> positions, out(queries.size());
-  Fk(p, &world, &positions);
+  const std::vector<Vec3> positions = test::Positions(p, &world);
+  std::vector<Vec3> out(queries.size());
   gps::SpdQueryPositions(queries, world, positions, out);
   return out;
 }
@@ -105,12 +95,12 @@ TEST_CASE("SPD queries: deterministic per seed, and bad input is refused") {
 
 TEST_CASE("SPD queries move rigidly with the body") {
   const auto queries = Build({}, 0.5f);
-  Pose pose = RandomPose(4);
+  const PoseSample pose = RandomPose(4);
   const auto before = QueryPositions(queries, pose);
   // Turn the whole character about +Y by 70° around the world origin, and shift it.
   const Quat turn(Eigen::AngleAxisf(1.2f, Vec3::UnitY()));
   const Vec3 shift(0.4f, 0.0f, -1.1f);
-  Pose moved = pose;
+  PoseSample moved = pose;
   moved.root = turn * pose.root + shift;
   moved.local[0] = turn * pose.local[0];
   const auto after = QueryPositions(queries, moved);
@@ -121,20 +111,19 @@ TEST_CASE("SPD queries move rigidly with the body") {
 
 TEST_CASE("SPD query gradients reach the pose: fold + PoseGradientJob match finite differences") {
   const auto queries = Build({}, 0.5f);
-  const Pose pose = RandomPose(8);
+  const PoseSample pose = RandomPose(8);
   std::mt19937 rng(2);
   std::normal_distribution<float> n(0.0f, 0.3f);
   std::vector<Vec3> targets;
   for (size_t i = 0; i < queries.size(); ++i) targets.emplace_back(n(rng), 0.9f + n(rng), n(rng));
-  auto energy = [&](const Pose& p) {
+  auto energy = [&](const PoseSample& p) {
     const auto q = QueryPositions(queries, p);
     double e = 0;
     for (size_t i = 0; i < q.size(); ++i) e += (q[i] - targets[i]).squaredNorm();
     return e;
   };
   std::vector<Quat> world;
-  std::vector<Vec3> positions;
-  Fk(pose, &world, &positions);
+  const std::vector<Vec3> positions = test::Positions(pose, &world);
   const auto q = QueryPositions(queries, pose);
   std::vector<Vec3> dq(q.size());
   for (size_t i = 0; i < q.size(); ++i) dq[i] = 2.0f * (q[i] - targets[i]);
@@ -144,25 +133,8 @@ TEST_CASE("SPD query gradients reach the pose: fold + PoseGradientJob match fini
   Vec3 root_gradient;
   REQUIRE(PoseGradientJob{&CanonicalSkeleton(), world, positions, g, rotation_gradients, &root_gradient, scratch, moments}.Run());
 
-  const float h = 1e-3f;
-  double worst = 0, largest = 0;
-  for (int c = 0; c < 3 + 3 * J; ++c) {
-    Pose plus = pose, minus = pose;
-    double analytic = 0;
-    if (c < 3) {
-      plus.root[c] += h;
-      minus.root[c] -= h;
-      analytic = root_gradient[c];
-    } else {
-      const int j = (c - 3) / 3, a = (c - 3) % 3;
-      plus.local[j] = pose.local[j] * math::QuatFromRotationVector(Vec3::Unit(a) * h);
-      minus.local[j] = pose.local[j] * math::QuatFromRotationVector(-Vec3::Unit(a) * h);
-      analytic = rotation_gradients[j][a];
-    }
-    const double fd = (energy(plus) - energy(minus)) / (2.0 * h);
-    worst = std::max(worst, std::abs(fd - analytic));
-    largest = std::max(largest, std::abs(analytic));
-  }
+  const test::GradientComparison fd = test::CompareWithFiniteDifferences(pose, energy, root_gradient, rotation_gradients);
+  const double worst = fd.worst, largest = fd.largest;
   MESSAGE("SPD queries: worst |FD - analytic| " << worst << " of largest gradient component " << largest);
   CHECK(largest > 1.0);
   CHECK(worst < 2e-3 * largest);
