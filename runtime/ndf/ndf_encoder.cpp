@@ -113,13 +113,8 @@ Status NdfEncodeJob::Run() const {
   NdfEncodeWorkspace& ws = *workspace;
   Normalisation norm;
   ROAM_RETURN_IF_ERROR(ComputeNormalisation(cloud, &norm));  // rejects NaN and degenerate clouds before sampling
-  std::span<const math::Vec3> encoded = cloud;
-  if (config.encode_points > 0 && cloud.size() > static_cast<size_t>(config.encode_points)) {
-    const int m = FarthestPointSample(cloud, config.encode_points, ws.subset_, ws.subset_distance_);
-    for (int i = 0; i < m; ++i) ws.subset_points_[i] = cloud[ws.subset_[i]];
-    encoded = std::span<const math::Vec3>(ws.subset_points_.data(), static_cast<size_t>(m));
-    ROAM_RETURN_IF_ERROR(ComputeNormalisation(encoded, &norm));
-  }
+  const std::span<const math::Vec3> encoded = EncodedPoints(config, cloud, ws.subset_, ws.subset_distance_, ws.subset_points_);
+  if (encoded.size() != cloud.size()) ROAM_RETURN_IF_ERROR(ComputeNormalisation(encoded, &norm));
   const int n = static_cast<int>(encoded.size());
   const int k = config.knn_k, C = config.channels, K = config.latent;
   const float alpha = config.leaky_slope;
@@ -206,6 +201,14 @@ Status NdfEncodeJob::Run() const {
   out.input_bias.noalias() = w.dec_in_W.middleCols(1 + K, K) * out.invariants;
   out.input_bias += w.dec_in_b;
   return Status::Ok();
+}
+
+std::span<const math::Vec3> EncodedPoints(const NdfConfig& config, std::span<const math::Vec3> cloud, std::span<int> indices,
+                                          std::span<float> scratch, std::span<math::Vec3> subset) {
+  if (config.encode_points <= 0 || cloud.size() <= static_cast<size_t>(config.encode_points)) return cloud;
+  const int m = FarthestPointSample(cloud, config.encode_points, indices, scratch);
+  for (int i = 0; i < m; ++i) subset[i] = cloud[indices[i]];
+  return subset.first(static_cast<size_t>(m));
 }
 
 Status EncodeCloud(const NdfModel& model, std::span<const math::Vec3> cloud, ObjectLatent* latent) {

@@ -74,6 +74,13 @@ struct NdfEncodeJob {
   Status Run() const;
 };
 
+// The points the encoder reads (docs/ndf.md §4 step 0): `cloud` itself, or — when
+// config.encode_points is set and the cloud is larger — its farthest-point subset, written
+// into `subset`. `indices` and `scratch` hold cloud.size() entries, `subset` at least
+// encode_points. No allocation. The trainer's parity vectors use it to encode what Run does.
+std::span<const math::Vec3> EncodedPoints(const NdfConfig& config, std::span<const math::Vec3> cloud, std::span<int> indices,
+                                          std::span<float> scratch, std::span<math::Vec3> subset);
+
 // One-off convenience: prepares a workspace for this cloud and runs the job (allocates).
 Status EncodeCloud(const NdfModel& model, std::span<const math::Vec3> cloud, ObjectLatent* latent);
 

@@ -1,6 +1,6 @@
 #include "ndf/ndf_export.h"
 
-#include "geometry/farthest_point_sampling.h"
+#include "ndf/ndf_encoder.h"
 
 namespace roam::train {
 namespace {
@@ -59,16 +59,14 @@ bundle::ModelData NdfParityData(NdfNet& net, const sdk::OccupancyExample& exampl
   std::vector<math::Vec3> cloud_world, queries_world;
   for (const auto& p : example.cloud) cloud_world.push_back(example.norm.centre + example.norm.scale * p);
   for (const auto& p : queries) queries_world.push_back(example.norm.centre + example.norm.scale * p);
-  // The runtime's farthest-point reduction, on the same world floats, then its normalisation.
-  std::vector<math::Vec3> encoded = cloud_world;
-  const int64_t keep = net->sizes.encode_points;
-  if (keep > 0 && static_cast<int64_t>(cloud_world.size()) > keep) {
-    std::vector<int> index(static_cast<size_t>(keep));
-    std::vector<float> scratch(cloud_world.size());
-    FarthestPointSample(cloud_world, static_cast<int>(keep), index, scratch);
-    encoded.clear();
-    for (const int i : index) encoded.push_back(cloud_world[i]);
-  }
+  // The runtime's own reduction (farthest-point subset), on the same world floats, then its
+  // normalisation of the encoded points.
+  ndf::NdfConfig config;
+  config.encode_points = static_cast<int>(net->sizes.encode_points);
+  std::vector<int> index(cloud_world.size());
+  std::vector<float> scratch(cloud_world.size());
+  std::vector<math::Vec3> subset(cloud_world.size());
+  const std::span<const math::Vec3> encoded = ndf::EncodedPoints(config, cloud_world, index, scratch, subset);
   ndf::Normalisation norm;
   (void)ndf::ComputeNormalisation(encoded, &norm);  // a training example is never degenerate
   std::vector<math::Vec3> cloud_n, queries_n;
