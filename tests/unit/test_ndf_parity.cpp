@@ -4,13 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <string>
 #include <vector>
 
 #include "bundle/bundle_io.h"
 #include "ndf/ndf.h"
 #include "ndf/ndf_bundle.h"
+#include "test_ndf_support.h"
 #include "test_paths.h"
 
 using namespace roam;
@@ -75,12 +75,8 @@ TEST_CASE("ndf parity: with the pooled and latent normalisations (random weights
 }
 
 TEST_CASE("ndf parity: the shipped model matches its own stored vectors") {
-  const std::string shipped = test::SdkPath("models/roam_default.roam");
-  if (!std::filesystem::exists(shipped)) {
-    MESSAGE("skipped: no trained model shipped yet (sdk/models/roam_default.roam)");
-    return;
-  }
-  CheckParity(shipped);
+  const std::string shipped = test::ShippedBundleOrSkip();
+  if (!shipped.empty()) CheckParity(shipped);
 }
 
 TEST_CASE("ndf bundle loader rejects other kinds and broken models") {

@@ -148,14 +148,20 @@ inline float MaxAbs(const std::vector<float>& a) {
   return worst;
 }
 
-// The NDF of the shipped bundle (sdk/models/roam_default.roam). False, with a message saying
-// the test is skipped, when the file is absent; a file that is present must load.
-inline bool LoadShippedNdf(ndf::NdfModel* model) {
+// The shipped bundle's path (sdk/models/roam_default.roam), or "" with a message saying the
+// test is skipped when the file is absent.
+inline std::string ShippedBundleOrSkip() {
   const std::string path = SdkPath("models/roam_default.roam");
-  if (!std::filesystem::exists(path)) {
-    MESSAGE("skipped: no trained model shipped yet (" << path << ")");
-    return false;
-  }
+  if (std::filesystem::exists(path)) return path;
+  MESSAGE("skipped: no trained model shipped yet (" << path << ")");
+  return "";
+}
+
+// The NDF of the shipped bundle. False when the file is absent (ShippedBundleOrSkip); a file
+// that is present must load.
+inline bool LoadShippedNdf(ndf::NdfModel* model) {
+  const std::string path = ShippedBundleOrSkip();
+  if (path.empty()) return false;
   bundle::ModelBundle file;
   const Status read = bundle::ReadBundleFile(path, &file);
   REQUIRE_MESSAGE(read.ok(), read.message);
