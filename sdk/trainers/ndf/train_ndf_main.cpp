@@ -211,6 +211,23 @@ void AddMetrics(bundle::Config* metadata, const std::string& prefix, const Metri
   metadata->SetFloat(prefix + "_uniform_iou", m.uniform_iou);
 }
 
+// Evaluates one set as the runtime encodes it, prints and records the figures under `key`;
+// with `also_whole` again with whole clouds (printed and recorded under `key`_whole_cloud,
+// which otherwise repeats the first figures).
+void ReportSet(NdfNet& net, const std::vector<sdk::OccupancyExample>& set, const std::string& name, const std::string& detail,
+               const std::string& key, int eval_points, bool also_whole, bundle::Config* metadata) {
+  const Metrics m = Evaluate(net, set, eval_points);
+  std::printf("%s %s: IoU %.4f (uniform queries %.4f), accuracy %.4f, all-empty %.4f\n", name.c_str(), detail.c_str(), m.iou,
+              m.uniform_iou, m.accuracy, m.empty_baseline);
+  AddMetrics(metadata, key, m);
+  const Metrics whole = also_whole ? Evaluate(net, set, 0) : m;
+  if (also_whole) {
+    std::printf("%s, whole clouds: IoU %.4f (uniform queries %.4f), accuracy %.4f\n", name.c_str(), whole.iou, whole.uniform_iou,
+                whole.accuracy);
+  }
+  AddMetrics(metadata, key + "_whole_cloud", whole);
+}
+
 int Run(const Options& o) {
   torch::manual_seed(static_cast<uint64_t>(o.seed));
   torch::set_num_threads(2);  // Debian's libtorch defaults to 1
@@ -294,27 +311,6 @@ int Run(const Options& o) {
   }
   progress.Finish();
 
-  const Metrics val = Evaluate(net, validation, eval_points);
-  std::printf("validation (%d procedural seats): IoU %.4f (uniform queries %.4f), accuracy %.4f, all-empty %.4f\n",
-              o.eval_shapes, val.iou, val.uniform_iou, val.accuracy, val.empty_baseline);
-  // Also with every point of each cloud, as a host would pass it (the runtime encodes what it gets).
-  const bool also_whole = o.subset == Subset::kRandom && eval_points > 0;
-  const Metrics whole = also_whole ? Evaluate(net, validation, 0) : val;
-  if (also_whole) {
-    std::printf("validation, whole clouds: IoU %.4f (uniform queries %.4f), accuracy %.4f\n", whole.iou, whole.uniform_iou, whole.accuracy);
-  }
-  Metrics real_metrics, real_whole;
-  if (!real.empty()) {
-    real_metrics = Evaluate(net, real, eval_points);
-    std::printf("real seats (%zu meshes): IoU %.4f (uniform queries %.4f), accuracy %.4f, all-empty %.4f\n", real.size(),
-                real_metrics.iou, real_metrics.uniform_iou, real_metrics.accuracy, real_metrics.empty_baseline);
-    real_whole = also_whole ? Evaluate(net, real, 0) : real_metrics;
-    if (also_whole) {
-      std::printf("real seats, whole clouds: IoU %.4f (uniform queries %.4f), accuracy %.4f\n", real_whole.iou, real_whole.uniform_iou,
-                  real_whole.accuracy);
-    }
-  }
-
   bundle::ModelBundle out;
   out.sdk_version = ROAM_ABI_VERSION;
   bundle::ModelData model = NdfModelData(net, "ndf_default");
@@ -331,11 +327,14 @@ int Run(const Options& o) {
   model.metadata.SetInt("latent_normalisation", o.latent_normalisation ? 1 : 0);
   model.metadata.SetFloat("near_sigma_narrow", o.near_sigma_narrow);
   model.metadata.SetFloat("near_sigma_wide", o.near_sigma_wide);
-  AddMetrics(&model.metadata, "validation", val);
-  AddMetrics(&model.metadata, "validation_whole_cloud", whole);
+  // With --random-subset and --eval-points, also with every point of each cloud, as a host
+  // would pass it (the runtime encodes what it gets).
+  const bool also_whole = o.subset == Subset::kRandom && eval_points > 0;
+  ReportSet(net, validation, "validation", "(" + std::to_string(o.eval_shapes) + " procedural seats)", "validation", eval_points,
+            also_whole, &model.metadata);
   if (!real.empty()) {
-    AddMetrics(&model.metadata, "real_seats", real_metrics);
-    AddMetrics(&model.metadata, "real_seats_whole_cloud", real_whole);
+    ReportSet(net, real, "real seats", "(" + std::to_string(real.size()) + " meshes)", "real_seats", eval_points, also_whole,
+              &model.metadata);
   }
   out.models.push_back(std::move(model));
   out.models.push_back(NdfParityData(net, validation.front(), 64));
