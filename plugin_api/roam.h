@@ -48,7 +48,7 @@ extern "C" {
 #define ROAM_VERSION_MAJOR(v) ((uint32_t)(v) >> 22)
 #define ROAM_VERSION_MINOR(v) (((uint32_t)(v) >> 12) & 0x3FFu)
 #define ROAM_VERSION_PATCH(v) ((uint32_t)(v) & 0xFFFu)
-#define ROAM_ABI_VERSION ROAM_MAKE_VERSION(0, 1, 0)
+#define ROAM_ABI_VERSION ROAM_MAKE_VERSION(0, 2, 0)
 
 /* The library's own version (ROAM_ABI_VERSION of the header it was built from). Any thread. */
 ROAM_API uint32_t roam_get_version(void);
@@ -68,8 +68,10 @@ enum {
   ROAM_ERROR_PARSE = -7,                /* a file is malformed or truncated */
   ROAM_ERROR_UNSUPPORTED = -8,          /* valid input this version cannot handle */
   ROAM_ERROR_BUFFER_TOO_SMALL = -9,     /* a caller buffer has too little capacity */
-  ROAM_ERROR_CAPACITY = -10,            /* a fixed-size table or queue is full */
-  ROAM_ERROR_INTERNAL = -11             /* a bug: please report it */
+  ROAM_ERROR_CAPACITY = -10,            /* a fixed-size table is full */
+  ROAM_ERROR_INTERNAL = -11,            /* a bug: please report it */
+  ROAM_ERROR_QUEUE_FULL = -12,          /* the goal queue is full: try again after a pump */
+  ROAM_ERROR_CANCELLED = -13            /* the request was cancelled */
 };
 /* A static English name for any result code ("ROAM_ERROR_PARSE: ..."). Any thread. */
 ROAM_API const char* roam_result_string(roam_result result);
@@ -114,6 +116,14 @@ typedef struct roam_context_desc {
   roam_allocator allocator;
   roam_logger logger;
   uint32_t max_clips;    /* 0: default 64 */
+  /* The model bundle (.roam, e.g. sdk/models/roam_default.roam), read once at creation: the
+   * object descriptor field and the built-in goal reference pairs. NULL: no models; object
+   * and goal functions then return ROAM_ERROR_UNSUPPORTED. */
+  const char* bundle_path;
+  uint32_t worker_threads;      /* goal-pose worker threads; 0: default 1, at most 64 */
+  uint32_t max_pending_goals;   /* queued + running goal requests; 0: default 64 */
+  uint32_t max_goal_tickets;    /* tickets not yet released (pending or finished); 0: 256 */
+  uint32_t max_objects;         /* 0: default 64 */
 } roam_context_desc;
 
 static inline roam_context_desc roam_context_desc_default(void) {
@@ -246,6 +256,158 @@ static inline roam_export_desc roam_export_desc_default(void) {
 ROAM_API roam_result roam_clip_export(roam_context* context, roam_clip clip, const roam_export_desc* desc);
 /* Frees the clip; a stale or zero handle returns ROAM_ERROR_INVALID_HANDLE. */
 ROAM_API roam_result roam_clip_destroy(roam_context* context, roam_clip clip);
+
+/* ---- objects (furniture as the goal-pose service sees it) ------------------------------ */
+typedef struct roam_object { uint32_t id; } roam_object;
+
+#define ROAM_OBJECT_MIN_POINTS 64u
+#define ROAM_OBJECT_MAX_POINTS 1000000u
+
+/* An object from a point cloud (points != NULL) or from a mesh file (mesh_path != NULL),
+ * exactly one of them. Coordinates: metres, Y up, floor at y = 0. The object is then placed
+ * in the world: turned by `yaw` radians about +Y, then moved by `translation`; goal poses
+ * come back in that world frame. */
+typedef struct roam_object_desc {
+  uint32_t struct_size;
+  const float* points;       /* x, y, z per point; ROAM_OBJECT_MIN_POINTS..MAX_POINTS points */
+  uint32_t point_count;
+  uint32_t point_stride;     /* bytes from one point to the next; 0: 3 * sizeof(float) */
+  const char* mesh_path;     /* .obj, .gltf or .glb, UTF-8; its surface is sampled */
+  uint32_t sample_count;     /* points sampled from a mesh; 0: 2000 */
+  uint32_t sample_seed;      /* 0: 1 */
+  float yaw;                 /* radians about +Y */
+  float translation[3];
+} roam_object_desc;
+
+static inline roam_object_desc roam_object_desc_default(void) {
+  roam_object_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_object_desc);
+  return desc;
+}
+
+/* Creates an object and encodes it with the bundle's descriptor field on the calling thread
+ * (a few milliseconds). ROAM_ERROR_INVALID_ARGUMENT for an empty cloud, fewer than 64 or
+ * more than 10^6 points, a NaN/Inf coordinate, both or neither of points/mesh_path, or a
+ * bad stride; ROAM_ERROR_IO / ROAM_ERROR_PARSE for a mesh file; ROAM_ERROR_CAPACITY when
+ * max_objects are alive; ROAM_ERROR_UNSUPPORTED without a bundle. The context's thread. */
+ROAM_API roam_result roam_object_create(roam_context* context, const roam_object_desc* desc, roam_object* out_object);
+/* Destroys an object. Goal requests already submitted on it still complete (they hold
+ * their own reference). The context's thread. */
+ROAM_API roam_result roam_object_destroy(roam_context* context, roam_object object);
+
+/* ---- goal poses (asynchronous) ---------------------------------------------------------- */
+typedef enum roam_action {
+  ROAM_ACTION_SIT = 1,
+  ROAM_ACTION_LIE = 2
+} roam_action;
+
+typedef enum roam_seat_category {
+  ROAM_SEAT_ANY = 0,     /* sit: the chair reference; lie: the sofa reference */
+  ROAM_SEAT_CHAIR = 1,
+  ROAM_SEAT_SOFA = 2
+} roam_seat_category;
+
+typedef struct roam_goal_reference { uint32_t id; } roam_goal_reference;
+typedef struct roam_goal_ticket { uint32_t id; } roam_goal_ticket;
+
+#define ROAM_MAX_GOAL_STAGES 8
+#define ROAM_CANONICAL_JOINT_COUNT 27
+
+/* A host's own reference pair: a pose (canonical skeleton) on an object. Goals for the same
+ * action and category then use it instead of the built-in pair (the newest one wins). */
+typedef struct roam_goal_reference_desc {
+  uint32_t struct_size;
+  roam_action action;
+  roam_seat_category category;
+  roam_object object;             /* the reference object (its cloud is copied) */
+  float root_translation[3];      /* world position of the hips on that object */
+  const float* local_rotations;   /* ROAM_CANONICAL_JOINT_COUNT quaternions (x, y, z, w) */
+  const char* name;               /* optional, for results and logs */
+} roam_goal_reference_desc;
+
+static inline roam_goal_reference_desc roam_goal_reference_desc_default(void) {
+  roam_goal_reference_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_goal_reference_desc);
+  return desc;
+}
+
+/* Registers a reference pair (prepared on the calling thread). The context's thread. */
+ROAM_API roam_result roam_goal_reference_create(roam_context* context, const roam_goal_reference_desc* desc,
+                                                roam_goal_reference* out_reference);
+
+/* The outcome of one request, copied into caller memory. */
+typedef struct roam_goal_result {
+  uint32_t struct_size;
+  roam_result status;                          /* ROAM_OK, ROAM_ERROR_CANCELLED, or the error */
+  roam_action action;
+  uint32_t joint_count;                        /* ROAM_CANONICAL_JOINT_COUNT */
+  float root_translation[3];                   /* world, metres */
+  float local_rotations[ROAM_MAX_JOINTS][4];   /* x, y, z, w; joint 0's is the world root rotation */
+  float world_positions[ROAM_MAX_JOINTS][3];   /* metres */
+  float world_rotations[ROAM_MAX_JOINTS][4];
+  uint32_t stage_count;
+  float stage_energy[ROAM_MAX_GOAL_STAGES];    /* energy at the end of each optimisation stage */
+  float energy;                                /* final energy */
+  uint32_t iterations;                         /* optimiser iterations over all starts and stages */
+  float milliseconds;                          /* wall time of the solve on its worker */
+  char reference_name[ROAM_NAME_CAPACITY];     /* which reference pair was used */
+} roam_goal_result;
+
+static inline roam_goal_result roam_goal_result_default(void) {
+  roam_goal_result result = ROAM_ZERO_INIT;
+  result.struct_size = (uint32_t)sizeof(roam_goal_result);
+  return result;
+}
+
+/* Called from roam_pump() on the thread that pumps, once per ticket that ended (done,
+ * failed or cancelled) and was not released before. `result` is valid during the call. */
+typedef void (*roam_goal_callback)(roam_goal_ticket ticket, const roam_goal_result* result, void* user_data);
+
+typedef struct roam_goal_desc {
+  uint32_t struct_size;
+  roam_object object;
+  roam_action action;               /* 0: ROAM_ACTION_SIT */
+  roam_seat_category category;      /* which built-in/host pair; see roam_seat_category */
+  roam_goal_reference reference;    /* {0}: chosen by action and category */
+  uint32_t seed;                    /* query sampling seed; 0: 1. Same seed, same pose */
+  uint32_t yaw_starts;              /* starting orientations tried; 0: 4, at most 64 */
+  roam_goal_callback callback;      /* optional */
+  void* user_data;
+} roam_goal_desc;
+
+static inline roam_goal_desc roam_goal_desc_default(void) {
+  roam_goal_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_goal_desc);
+  return desc;
+}
+
+/* Queues a goal-pose request; a worker thread solves it. ROAM_ERROR_QUEUE_FULL when
+ * max_pending_goals are queued or running, ROAM_ERROR_CAPACITY when max_goal_tickets are
+ * unreleased, ROAM_ERROR_INVALID_HANDLE for a bad object or reference. The context's thread. */
+ROAM_API roam_result roam_goal_submit(roam_context* context, const roam_goal_desc* desc, roam_goal_ticket* out_ticket);
+/* ROAM_NOT_READY while queued or running; otherwise the request's final status (ROAM_OK,
+ * ROAM_ERROR_CANCELLED, ...), with the result copied into *out_result when it is not NULL.
+ * The context's thread. */
+ROAM_API roam_result roam_goal_poll(roam_context* context, roam_goal_ticket ticket, roam_goal_result* out_result);
+/* As poll, but blocks up to timeout_ms for the request to end; ROAM_TIMEOUT if it did not.
+ * Callbacks are not fired here (only roam_pump fires them). The context's thread. */
+ROAM_API roam_result roam_goal_wait(roam_context* context, roam_goal_ticket ticket, uint32_t timeout_ms,
+                                    roam_goal_result* out_result);
+/* Asks the request to stop: a queued one ends at once, a running one within one optimiser
+ * iteration (well under 50 ms). Idempotent: ROAM_OK for a ticket that already ended. The
+ * context's thread. */
+ROAM_API roam_result roam_goal_cancel(roam_context* context, roam_goal_ticket ticket);
+/* Frees a ticket (cancelling it if it is still pending); its callback will not fire. The
+ * handle is stale afterwards. The context's thread. */
+ROAM_API roam_result roam_goal_release(roam_context* context, roam_goal_ticket ticket);
+/* Fires the callbacks of requests that ended, on the calling thread, at most max_callbacks
+ * of them (0: all); *out_fired (optional) receives the count. The context's thread. */
+ROAM_API roam_result roam_pump(roam_context* context, uint32_t max_callbacks, uint32_t* out_fired);
+
+/* Writes a finished goal pose and its object (when the object came from a mesh) as one glTF
+ * or GLB, the format chosen as for roam_clip_export. The context's thread. */
+ROAM_API roam_result roam_goal_export(roam_context* context, const roam_goal_result* result, roam_object object,
+                                      const roam_export_desc* desc);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -41,4 +41,5 @@ set_target_properties(roam PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
 # Keep static-library symbols (Eigen, tinygltf glue, our C++) out of the dynamic table.
-target_link_options(roam PRIVATE -Wl,--exclude-libs,ALL)
+target_link_options(roam PRIVATE -Wl,--exclude-libs,ALL -Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)
+set_target_properties(roam PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/capi/exports.map)

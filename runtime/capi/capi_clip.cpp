@@ -13,21 +13,8 @@
 
 namespace {
 
+using roam::capi::Guarded;
 using roam::capi::StoredClip;
-
-// Runs `body` and turns anything thrown (allocation failure, a library bug) into a result,
-// so no exception ever crosses the C boundary.
-template <typename Body>
-roam_result Guarded(roam_context* ctx, const char* function, Body&& body) {
-  if (ctx == nullptr) return ROAM_ERROR_INVALID_ARGUMENT;
-  try {
-    return body();
-  } catch (const std::bad_alloc&) {
-    return ctx->Fail(ROAM_ERROR_OUT_OF_MEMORY, ROAM_LOG_ITEM_GENERIC, std::string(function) + ": out of memory");
-  } catch (const std::exception& e) {
-    return ctx->Fail(ROAM_ERROR_INTERNAL, ROAM_LOG_ITEM_GENERIC, std::string(function) + ": " + e.what());
-  }
-}
 
 StoredClip* FindClip(roam_context* ctx, roam_clip clip, roam_result* result) {
   StoredClip* stored = ctx->clips.Get(clip.id);

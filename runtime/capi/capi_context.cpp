@@ -37,6 +37,9 @@ roam_result CheckStruct(roam_context* ctx, const void* ptr, uint32_t struct_size
 
 namespace {
 constexpr uint32_t kDefaultMaxClips = 64;
+constexpr uint32_t kDefaultMaxObjects = 64;
+constexpr uint32_t kMaxReferences = 64;
+constexpr uint32_t kMaxWorkerThreads = 64;
 constexpr uint32_t kMaxHandleSlots = 0xFFFF;
 
 void LogWith(const roam_logger& logger, roam_log_level level, roam_log_item item, const char* message) {
@@ -48,7 +51,12 @@ roam_context::roam_context(const roam_context_desc& desc)
     : memory(desc.allocator),
       logger(desc.logger),
       last_error(&memory),
-      clips(desc.max_clips ? desc.max_clips : kDefaultMaxClips, &memory) {}
+      clips(desc.max_clips ? desc.max_clips : kDefaultMaxClips, &memory),
+      objects(desc.max_objects ? desc.max_objects : kDefaultMaxObjects, &memory),
+      references(kMaxReferences, &memory),
+      worker_threads(desc.worker_threads ? desc.worker_threads : 1),
+      max_pending_goals(desc.max_pending_goals ? desc.max_pending_goals : 64),
+      max_goal_tickets(desc.max_goal_tickets ? desc.max_goal_tickets : 256) {}
 
 roam_result roam_context::Fail(roam_result code, roam_log_item item, const std::string& message) {
   last_error.assign(message.begin(), message.end());
@@ -78,8 +86,10 @@ ROAM_API const char* roam_result_string(roam_result result) {
     case ROAM_ERROR_PARSE: return "ROAM_ERROR_PARSE: a file is malformed or truncated";
     case ROAM_ERROR_UNSUPPORTED: return "ROAM_ERROR_UNSUPPORTED: this version cannot handle the input";
     case ROAM_ERROR_BUFFER_TOO_SMALL: return "ROAM_ERROR_BUFFER_TOO_SMALL: a caller buffer is too small";
-    case ROAM_ERROR_CAPACITY: return "ROAM_ERROR_CAPACITY: a fixed-size table or queue is full";
+    case ROAM_ERROR_CAPACITY: return "ROAM_ERROR_CAPACITY: a fixed-size table is full";
     case ROAM_ERROR_INTERNAL: return "ROAM_ERROR_INTERNAL: internal error, please report it";
+    case ROAM_ERROR_QUEUE_FULL: return "ROAM_ERROR_QUEUE_FULL: the goal queue is full, try again later";
+    case ROAM_ERROR_CANCELLED: return "ROAM_ERROR_CANCELLED: the request was cancelled";
     default: return "ROAM_UNKNOWN_RESULT: not a roam_result code";
   }
 }
@@ -111,8 +121,11 @@ ROAM_API roam_result roam_context_create(const roam_context_desc* desc, roam_con
   if ((desc->allocator.alloc == nullptr) != (desc->allocator.free == nullptr)) {
     return reject(ROAM_ERROR_INVALID_ARGUMENT, "allocator.alloc and allocator.free must both be set or both be NULL");
   }
-  if (desc->max_clips > kMaxHandleSlots) {
-    return reject(ROAM_ERROR_INVALID_ARGUMENT, "max_clips is above " + std::to_string(kMaxHandleSlots));
+  if (desc->max_clips > kMaxHandleSlots || desc->max_objects > kMaxHandleSlots || desc->max_goal_tickets > kMaxHandleSlots) {
+    return reject(ROAM_ERROR_INVALID_ARGUMENT, "max_clips, max_objects and max_goal_tickets must be at most " + std::to_string(kMaxHandleSlots));
+  }
+  if (desc->worker_threads > kMaxWorkerThreads) {
+    return reject(ROAM_ERROR_INVALID_ARGUMENT, "worker_threads is above " + std::to_string(kMaxWorkerThreads));
   }
   roam::capi::HostMemoryResource bootstrap(desc->allocator);
   void* storage = nullptr;
@@ -122,6 +135,19 @@ ROAM_API roam_result roam_context_create(const roam_context_desc* desc, roam_con
   } catch (const std::bad_alloc&) {
     if (storage) bootstrap.deallocate(storage, sizeof(roam_context), alignof(roam_context));
     return reject(ROAM_ERROR_OUT_OF_MEMORY, "the allocator returned NULL");
+  }
+  if (desc->bundle_path != nullptr) {
+    roam::Status loaded;
+    try {
+      loaded = roam::capi::LoadContextModels(*out_context, desc->bundle_path);
+    } catch (const std::exception& e) {
+      loaded = roam::Status::Error(ROAM_ERROR_OUT_OF_MEMORY, std::string("loading the bundle: ") + e.what());
+    }
+    if (!loaded.ok()) {
+      roam_context_destroy(*out_context);
+      *out_context = nullptr;
+      return reject(loaded.code, loaded.message);
+    }
   }
   (*out_context)->Log(ROAM_LOG_INFO, ROAM_LOG_ITEM_CONTEXT_CREATED, "context created");
   return ROAM_OK;

@@ -1,9 +1,12 @@
 // The object behind roam_context*: the host's allocator and logger, the last error text
 // and the tables of everything the context owns. No state lives outside it.
 #pragma once
+#include <memory>
 #include <memory_resource>
 #include <string>
+#include <vector>
 
+#include "capi/goal_service.h"
 #include "capi/handle_pool.h"
 #include "common/status.h"
 #include "motion/clip.h"
@@ -43,6 +46,17 @@ struct roam_context {
   std::pmr::string last_error;
   roam::capi::HandlePool<roam::capi::StoredClip> clips;
 
+  // The goal-pose side; empty without a bundle. Models and pairs are immutable once
+  // loaded, shared with the workers through const pointers. (They live on the C++ heap, not
+  // the host allocator: docs/abi.md "Memory".)
+  std::unique_ptr<roam::ndf::NdfModel> ndf;
+  roam::gps::JointLimits joint_limits;
+  roam::capi::HandlePool<std::shared_ptr<const roam::capi::StoredObject>> objects;
+  roam::capi::HandlePool<std::shared_ptr<const roam::capi::StoredReference>> references;
+  std::vector<uint32_t> reference_order;  // ids, oldest first; the newest match wins
+  uint32_t worker_threads = 1, max_pending_goals = 64, max_goal_tickets = 256;
+  std::unique_ptr<roam::capi::GoalService> goals;  // last: destroyed first, joining its workers
+
   // Records the error text, logs it, and returns its code: `return ctx->Fail(...)`.
   roam_result Fail(roam_result code, roam_log_item item, const std::string& message);
   roam_result Fail(const roam::Status& status, roam_log_item item) { return Fail(status.code, item, status.message); }
@@ -52,4 +66,22 @@ struct roam_context {
 namespace roam::capi {
 // Checks a desc/out struct pointer and its struct_size; on failure records the error.
 roam_result CheckStruct(roam_context* ctx, const void* ptr, uint32_t struct_size, size_t expected, const char* what);
+
+// Reads the bundle named by the desc into the context (NDF model, built-in pairs) and
+// starts the goal service. Called once by roam_context_create.
+Status LoadContextModels(roam_context* ctx, const char* bundle_path);
+
+// Runs `body` and turns anything thrown (allocation failure, a library bug) into a result,
+// so no exception ever crosses the C boundary.
+template <typename Body>
+roam_result Guarded(roam_context* ctx, const char* function, Body&& body) {
+  if (ctx == nullptr) return ROAM_ERROR_INVALID_ARGUMENT;
+  try {
+    return body();
+  } catch (const std::bad_alloc&) {
+    return ctx->Fail(ROAM_ERROR_OUT_OF_MEMORY, ROAM_LOG_ITEM_GENERIC, std::string(function) + ": out of memory");
+  } catch (const std::exception& e) {
+    return ctx->Fail(ROAM_ERROR_INTERNAL, ROAM_LOG_ITEM_GENERIC, std::string(function) + ": " + e.what());
+  }
+}
 }  // namespace roam::capi

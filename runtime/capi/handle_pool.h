@@ -34,6 +34,13 @@ class HandlePool {
     return &*s.value;
   }
 
+  template <typename F>
+  void ForEach(F&& f) {
+    for (Slot& s : slots_) {
+      if (s.value) f(*s.value);
+    }
+  }
+
   bool Erase(uint32_t id) {
     if (Get(id) == nullptr) return false;
     Slot& s = slots_[(id & 0xFFFFu) - 1];

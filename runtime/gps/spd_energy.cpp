@@ -1,5 +1,6 @@
 #include "gps/spd_energy.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -24,7 +25,47 @@ void PoseForwardKinematics(const SpdPose& pose, std::span<math::Quat> local, std
   fk.Run();  // sizes are fixed by the arrays: cannot fail
 }
 
+// E_c: every bone is a capsule of `radius`, sampled at its child joint and its midpoint (the
+// head and hand tips excluded: they may rest on a surface). Each obstacle point closer than
+// `radius` to a sample adds (radius − d)². Gradients go into position_gradients.
+float BodyClearancePenalty(std::span<const math::Vec3> positions, std::span<const math::Vec3> obstacle, float radius, float weight,
+                           std::span<math::Vec3> position_gradients) {
+  const Skeleton& skeleton = CanonicalSkeleton();
+  const float r2 = radius * radius;
+  float penalty = 0.0f;
+  for (int j = 0; j < kCanonicalJointCount; ++j) {
+    if (j == kHeadEnd || j == kLeftHandEnd || j == kRightHandEnd) continue;
+    const int parent = skeleton.parents[j];
+    for (int sample = 0; sample < (parent >= 0 ? 2 : 1); ++sample) {
+      const math::Vec3 c = sample == 0 ? positions[j] : math::Vec3(0.5f * (positions[j] + positions[parent]));
+      math::Vec3 g = math::Vec3::Zero();
+      for (const math::Vec3& x : obstacle) {
+        const math::Vec3 d = c - x;
+        const float d2 = d.squaredNorm();
+        if (d2 >= r2 || d2 == 0.0f) continue;
+        const float dist = std::sqrt(d2);
+        penalty += (radius - dist) * (radius - dist);
+        g -= (2.0f * (radius - dist) / dist) * d;
+      }
+      g *= weight;
+      if (sample == 0) {
+        position_gradients[j] += g;
+      } else {
+        position_gradients[j] += 0.5f * g;
+        position_gradients[parent] += 0.5f * g;
+      }
+    }
+  }
+  return weight * penalty;
+}
+
 }  // namespace
+
+int SoleJoint(std::span<const math::Vec3> p, int side) {
+  const int ankle = side == 0 ? kLeftFoot : kRightFoot;
+  const int toe = side == 0 ? kLeftToeBase : kRightToeBase;
+  return p[toe].y() < p[ankle].y() - kCanonicalAnkleHeight ? toe : ankle;
+}
 
 SpdPose SpdPose::FromLocal(const math::Vec3& root_translation, std::span<const math::Quat> local_rotations) {
   SpdPose pose;
@@ -53,7 +94,7 @@ Status ComputeSpdDescriptors(const ndf::NdfModel& model, const ndf::ObjectLatent
 }
 
 Status SpdEnergy::Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* target, std::span<const SpdQuery> queries,
-                          std::span<const float> reference) {
+                          std::span<const float> reference, const SpdPriors* priors, std::span<const math::Vec3> obstacle) {
   if (model == nullptr || target == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy: model or target is null");
   if (queries.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy: no queries");
   if (reference.size() != queries.size() * static_cast<size_t>(model->config.DescriptorDim())) {
@@ -70,6 +111,16 @@ Status SpdEnergy::Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* t
   target_ = target;
   queries_ = queries;
   reference_ = reference;
+  priors_ = priors;
+  obstacle_ = obstacle;
+  footprint_centre_.setZero();
+  footprint_radius_ = 0.0f;
+  if (!obstacle.empty()) {
+    for (const math::Vec3& p : obstacle) footprint_centre_ += p;
+    footprint_centre_ /= static_cast<float>(obstacle.size());
+    footprint_centre_.y() = 0.0f;
+    for (const math::Vec3& p : obstacle) footprint_radius_ = std::max(footprint_radius_, std::hypot(p.x() - footprint_centre_.x(), p.z() - footprint_centre_.z()));
+  }
   query_positions_.assign(queries.size(), math::Vec3::Zero());
   query_gradients_.assign(queries.size(), math::Vec3::Zero());
   query_weights_.assign(queries.size(), 1.0f);
@@ -80,9 +131,16 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
   if (model_ == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate before Prepare");
   if (terms == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate: terms is null");
   if (!Finite(pose)) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate: the pose is not finite");
+  if ((weights.angle_limits > 0.0f || weights.pose_prior > 0.0f || weights.foot_contact > 0.0f) && priors_ == nullptr) {
+    return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate: E_a / E_r / E_k switched on without priors");
+  }
   PoseForwardKinematics(pose, local_, world_, positions_);
   SpdQueryPositions(queries_, world_, positions_, query_positions_);
-  for (size_t i = 0; i < queries_.size(); ++i) query_weights_[i] = weights.group[queries_[i].group];
+  // A weighted mean over queries, so the λ of the other terms do not depend on the query count.
+  float weight_sum = 0.0f;
+  for (size_t i = 0; i < queries_.size(); ++i) weight_sum += weights.group[queries_[i].group];
+  if (!(weight_sum > 0.0f)) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate: the group weights sum to zero");
+  for (size_t i = 0; i < queries_.size(); ++i) query_weights_[i] = weights.group[queries_[i].group] / weight_sum;
 
   // E_d and dE_d/dq (docs/ndf.md §7).
   float descriptor_loss = 0.0f;
@@ -107,12 +165,74 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
     terms->floor += weights.floor * below * below;
     position_gradients_[j].y() += 2.0f * weights.floor * below;
   }
+  terms->foot = 0.0f;
+  if (weights.foot_contact > 0.0f && priors_ != nullptr) {
+    for (int side = 0; side < 2; ++side) {
+      if (priors_->planted_sole_height[side] < 0.0f) continue;
+      const int joint = SoleJoint(positions_, side);
+      const float sole = positions_[joint].y() - (joint == kLeftFoot || joint == kRightFoot ? kCanonicalAnkleHeight : 0.0f);
+      const float off = sole - weights.floor_height - priors_->planted_sole_height[side];
+      terms->foot += weights.foot_contact * off * off;
+      position_gradients_[joint].y() += 2.0f * weights.foot_contact * off;
+    }
+  }
+  // λ_t max(0, ‖hips − centre‖_xz − radius)².
+  terms->footprint = 0.0f;
+  if (weights.footprint > 0.0f && !obstacle_.empty()) {
+    math::Vec3 d = positions_[kHips] - footprint_centre_;
+    d.y() = 0.0f;
+    const float out = d.norm() - footprint_radius_;
+    if (out > 0.0f) {
+      terms->footprint = weights.footprint * out * out;
+      position_gradients_[kHips] += (2.0f * weights.footprint * out / d.norm()) * d;
+    }
+  }
+  terms->clearance = 0.0f;
+  if (weights.clearance > 0.0f && !obstacle_.empty()) {
+    terms->clearance = BodyClearancePenalty(positions_, obstacle_, weights.body_radius, weights.clearance, position_gradients_);
+  }
+
+  // λ_r Σ_j ‖c_j − c_ref,j‖² on the root-less pose (its gradient has no root part).
+  terms->prior = 0.0f;
+  canonical_tangent_.fill(math::Vec3::Zero());
+  if (weights.pose_prior > 0.0f) {
+    canonical_local_[0] = math::Quat::Identity();
+    for (int j = 1; j < kCanonicalJointCount; ++j) canonical_local_[j] = local_[j];
+    ForwardKinematicsJob fk{&CanonicalSkeleton(), math::Vec3::Zero(), canonical_local_, {}, canonical_world_, canonical_positions_};
+    fk.Run();
+    for (int j = 0; j < kCanonicalJointCount; ++j) {
+      const math::Vec3 d = canonical_positions_[j] - priors_->canonical_reference[j];
+      terms->prior += weights.pose_prior * d.squaredNorm();
+      canonical_gradients_[j] = 2.0f * weights.pose_prior * d;
+    }
+    if (gradient != nullptr) {
+      math::Vec3 unused;
+      PoseGradientJob back{&CanonicalSkeleton(), canonical_world_, canonical_positions_, canonical_gradients_, canonical_tangent_, &unused, scratch_, {}};
+      back.Run();
+      canonical_tangent_[0].setZero();
+    }
+  }
+
+  // λ_a E_a, straight on the rotation vectors.
+  terms->angle = 0.0f;
+  if (gradient != nullptr) gradient->rotations.fill(math::Vec3::Zero());
+  if (weights.angle_limits > 0.0f) {
+    std::array<math::Vec3, kCanonicalJointCount>& angle_gradient = scratch_limits_;
+    angle_gradient.fill(math::Vec3::Zero());
+    terms->angle = weights.angle_limits * JointLimitPenalty(priors_->limits, pose.rotations, angle_gradient);
+    if (gradient != nullptr) {
+      for (int j = 0; j < kCanonicalJointCount; ++j) gradient->rotations[j] = weights.angle_limits * angle_gradient[j];
+    }
+  }
   if (gradient == nullptr) return Status::Ok();
 
   FoldSpdQueryGradients(queries_, query_positions_, positions_, query_gradients_, position_gradients_, moments_);
   PoseGradientJob back{&CanonicalSkeleton(), world_, positions_, position_gradients_, tangent_, &gradient->root_translation, scratch_, moments_};
   back.Run();  // sizes are fixed by the arrays: cannot fail
-  for (int j = 0; j < kCanonicalJointCount; ++j) gradient->rotations[j] = RotationVectorGradient(pose.rotations[j], tangent_[j]);
+  for (int j = 0; j < kCanonicalJointCount; ++j) {
+    // The root-less pose shares every local rotation but the root's, so tangents add.
+    gradient->rotations[j] += RotationVectorGradient(pose.rotations[j], tangent_[j] + canonical_tangent_[j]);
+  }
   return Status::Ok();
 }
 

@@ -1,5 +1,5 @@
 // The goal-pose energy of one candidate pose on the target object and its gradient
-// (paper §3.1 "Goal Pose Optimisation"): the weighted L1 distance between the SPD of the pose
+// (paper §3.1 "Goal Pose Optimisation"): the weighted mean L1 distance between the SPD of the pose
 // on the target and the reference SPD (E_d), plus the floor-penetration term E_f. Analytic
 // gradients: NDF reverse pass -> SPD query fold -> PoseGradientJob -> rotation vectors.
 // Angle limits E_a and the canonical-pose regulariser E_r join in the next step (issue 4).
@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "gps/pose_priors.h"
 #include "gps/spd_queries.h"
 #include "ndf/ndf.h"
 #include "skeleton/canonical_skeleton.h"
@@ -15,6 +16,10 @@
 namespace roam::gps {
 
 inline constexpr int kSpdGroupCount = kCanonicalJointCount + kSpdLimbCount;
+inline constexpr float kPlantedFootHeight = 0.05f;
+
+// The lowest sole point of a foot (toe base, or ankle − ankle height): which joint and its height.
+int SoleJoint(std::span<const math::Vec3> positions, int foot_side);  // 0 left, 1 right
 
 // A canonical-skeleton pose as the optimiser sees it: world root translation and one local
 // rotation vector per joint (q_j = Exp(θ_j); joint 0's is the root orientation).
@@ -32,13 +37,35 @@ struct SpdWeights {
   std::array<float, kSpdGroupCount> group;  // ω per joint / limb-midpoint group
   float floor = 0.0f;                       // λ_f
   float floor_height = 0.0f;                // G_y, metres
+  float angle_limits = 0.0f;                // λ_a (needs SpdPriors::limits)
+  float pose_prior = 0.0f;                  // λ_r (needs SpdPriors::canonical_reference)
+  float clearance = 0.0f;                   // λ_c: body points closer than body_radius to an obstacle point
+  float body_radius = 0.05f;                // metres, the capsule radius of every bone
+  float foot_contact = 0.0f;                // λ_k: soles kept at the reference's height above the floor
+  float footprint = 0.0f;                   // λ_t: hips kept over the obstacle's horizontal footprint
   SpdWeights() { group.fill(1.0f); }
 };
 
 struct SpdTerms {
   float descriptor = 0.0f;  // E_d
   float floor = 0.0f;       // λ_f E_f
-  float Total() const { return descriptor + floor; }
+  float angle = 0.0f;       // λ_a E_a
+  float prior = 0.0f;       // λ_r E_r
+  float clearance = 0.0f;   // λ_c E_c (beyond the paper: body capsules against the object's points)
+  float foot = 0.0f;        // λ_k E_k (beyond the paper: planted feet stay planted)
+  float footprint = 0.0f;   // λ_t E_t (beyond the paper: one sits or lies on the object, not beside it)
+  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint; }
+};
+
+// What E_a and E_r compare against: the joint limits and the reference pose's canonical joint
+// positions (CanonicalJointPositions of the reference pose, metres).
+struct SpdPriors {
+  JointLimits limits;
+  std::array<math::Vec3, kCanonicalJointCount> canonical_reference;
+  // Per foot (left, right): the reference sole's height above the floor when that foot is
+  // planted (≤ kPlantedFootHeight), else a negative value and E_k ignores the foot.
+  std::array<float, 2> planted_sole_height{-1.0f, -1.0f};
+  SpdPriors() { canonical_reference.fill(math::Vec3::Zero()); }
 };
 
 // Descriptors of `queries` placed on `pose` over an encoded object: the reference SPD when
@@ -51,10 +78,14 @@ Status ComputeSpdDescriptors(const ndf::NdfModel& model, const ndf::ObjectLatent
 // Not thread-safe; one per worker.
 class SpdEnergy {
  public:
+  // `priors` may be null when the weights never switch E_a / E_r on; `obstacle` (the target's
+  // points, world metres) may be empty when λ_c stays 0. All are borrowed, not copied.
   Status Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* target, std::span<const SpdQuery> queries,
-                 std::span<const float> reference);
+                 std::span<const float> reference, const SpdPriors* priors = nullptr,
+                 std::span<const math::Vec3> obstacle = {});
   // Energy terms at `pose`; `gradient` (optional) receives dE/d(root translation) and
-  // dE/dθ_j. ROAM_ERROR_INVALID_ARGUMENT before Prepare or for a non-finite pose.
+  // dE/dθ_j. ROAM_ERROR_INVALID_ARGUMENT before Prepare, for a non-finite pose, or for
+  // λ_a / λ_r > 0 without priors.
   Status Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTerms* terms, SpdPose* gradient);
 
  private:
@@ -62,10 +93,18 @@ class SpdEnergy {
   const ndf::ObjectLatent* target_ = nullptr;
   std::span<const SpdQuery> queries_;
   std::span<const float> reference_;
+  const SpdPriors* priors_ = nullptr;
+  std::span<const math::Vec3> obstacle_;
+  math::Vec3 footprint_centre_ = math::Vec3::Zero();  // of the obstacle, horizontal
+  float footprint_radius_ = 0.0f;                     // largest horizontal distance from it
   ndf::NdfQueryWorkspace workspace_;
   std::array<math::Quat, kCanonicalJointCount> local_{}, world_{};
   std::array<math::Vec3, kCanonicalJointCount> positions_{}, position_gradients_{}, moments_{}, tangent_{};
   std::array<math::Vec3, 2 * kCanonicalJointCount> scratch_{};
+  // E_r's second FK on the root-less pose.
+  std::array<math::Quat, kCanonicalJointCount> canonical_local_{}, canonical_world_{};
+  std::array<math::Vec3, kCanonicalJointCount> canonical_positions_{}, canonical_gradients_{}, canonical_tangent_{};
+  std::array<math::Vec3, kCanonicalJointCount> scratch_limits_{};
   std::vector<math::Vec3> query_positions_, query_gradients_;
   std::vector<float> query_weights_;
 };

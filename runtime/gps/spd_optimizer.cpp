@@ -34,7 +34,9 @@ SpdOptimizerOptions PaperSpdSchedule() {
   all.iterations = 100;
   SpdStage regularised;
   regularised.iterations = 150;
-  regularised.weights.floor = 1e-8f;
+  regularised.weights.floor = kDefaultFloorWeight;
+  regularised.weights.angle_limits = kDefaultAngleLimitWeight;
+  regularised.weights.pose_prior = kDefaultPosePriorWeight;
   o.stages = {root, all, regularised};
   return o;
 }
@@ -59,15 +61,24 @@ Status OptimizeSpdPose(SpdEnergy& energy, const SpdPose& start, const SpdOptimiz
   for (const SpdStage& stage : options.stages) {
     for (int i = 0; i < kParameterCount; ++i) {
       const bool moves = !stage.root_only || i < 6;  // translation + joint 0's rotation vector
-      rates[i] = moves ? (i < 3 ? options.translation_rate : options.rotation_rate) : 0.0f;
+      rates[i] = moves ? (i < 3 ? options.translation_rate * stage.translation_scale : options.rotation_rate) : 0.0f;
     }
     adam.Reset(kParameterCount);  // a fresh optimiser per stage: the energy changes between stages
     float best_energy = std::numeric_limits<float>::infinity();
+    float window_start_energy = best_energy;  // best energy `patience` iterations ago
     for (int it = 0; it <= stage.iterations; ++it) {
+      if (options.cancel != nullptr && options.cancel->load(std::memory_order_relaxed)) {
+        return Status::Error(ROAM_ERROR_CANCELLED, "goal pose optimisation cancelled");
+      }
       FromVector(params, &pose);
-      const bool last = it == stage.iterations;  // evaluate the final pose, no step after it
+      bool last = it == stage.iterations;  // evaluate the final pose, no step after it
       ROAM_RETURN_IF_ERROR(energy.Evaluate(pose, stage.weights, &terms, last ? nullptr : &gradient));
+      if (!std::isfinite(terms.Total())) return Status::Error(ROAM_ERROR_INTERNAL, "goal pose energy is not finite");
       if (terms.Total() < best_energy) best_energy = terms.Total(), best = pose;
+      if (stage.patience > 0 && it > 0 && it % stage.patience == 0) {
+        if (window_start_energy - best_energy <= stage.tolerance * std::abs(best_energy)) last = true;
+        window_start_energy = best_energy;
+      }
       if (last) break;
       ToVector(gradient, gradient_vector);
       adam.Step(params, gradient_vector, rates);

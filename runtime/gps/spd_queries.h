@@ -25,7 +25,9 @@ struct SpdQuery {
 inline constexpr int kSpdLimbCount = 8;
 
 struct SpdQueryOptions {
-  int samples_per_group = 10;  // 35 groups × 10 = 350 queries, DESIGN.md's measured size
+  // 35 groups × 2 = 70 queries. DESIGN.md's 350 gave the same goal poses on 12 chairs at
+  // 3.6× the time (docs/gps.md "Speed").
+  int samples_per_group = 2;
   float sigma = 0.025f;        // standard deviation in NDF normalised units (paper: 0.025)
   uint64_t seed = 1;
 };

@@ -108,6 +108,10 @@ class GltfBuilder {
     return AddAccessor(indices.data(), indices.size() * sizeof(uint16_t), TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                        TINYGLTF_TYPE_SCALAR, indices.size(), kElementArrayBuffer, {}, {});
   }
+  int AddIndices(const std::vector<uint32_t>& indices) {
+    return AddAccessor(indices.data(), indices.size() * sizeof(uint32_t), TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
+                       TINYGLTF_TYPE_SCALAR, indices.size(), kElementArrayBuffer, {}, {});
+  }
 
   tinygltf::Model& model() { return model_; }
 
@@ -210,6 +214,48 @@ void AddBody(const Skeleton& skeleton, const GltfExportOptions& options, GltfBui
   }
 }
 
+// The static scene mesh (a seat) as a root node "object" with flat-shaded grey triangles:
+// three vertices per triangle, so each carries its face normal.
+void AddSceneMesh(const TriangleMesh& mesh, GltfBuilder* builder) {
+  tinygltf::Model& model = builder->model();
+  tinygltf::Material material;
+  material.name = "roam_object";
+  material.pbrMetallicRoughness.baseColorFactor = {0.62, 0.64, 0.68, 1.0};
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = 0.9;
+  material.doubleSided = true;  // seat meshes are unions of parts, not closed shells
+  model.materials.push_back(material);
+  std::vector<float> positions, normals;
+  std::vector<uint32_t> indices;
+  for (int t = 0; t < mesh.TriangleCount(); ++t) {
+    const math::Vec3& a = mesh.positions[mesh.indices[3 * t]];
+    const math::Vec3& b = mesh.positions[mesh.indices[3 * t + 1]];
+    const math::Vec3& c = mesh.positions[mesh.indices[3 * t + 2]];
+    math::Vec3 n = (b - a).cross(c - a);
+    n = n.norm() > 0.0f ? math::Vec3(n.normalized()) : math::Vec3::UnitY();
+    for (const math::Vec3* p : {&a, &b, &c}) {
+      positions.insert(positions.end(), {p->x(), p->y(), p->z()});
+      normals.insert(normals.end(), {n.x(), n.y(), n.z()});
+      indices.push_back(static_cast<uint32_t>(indices.size()));
+    }
+  }
+  tinygltf::Primitive primitive;
+  primitive.attributes["POSITION"] = builder->AddFloats(positions, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, true);
+  primitive.attributes["NORMAL"] = builder->AddFloats(normals, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, false);
+  primitive.indices = builder->AddIndices(indices);
+  primitive.material = static_cast<int>(model.materials.size() - 1);
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  tinygltf::Mesh gltf_mesh;
+  gltf_mesh.name = "object";
+  gltf_mesh.primitives.push_back(std::move(primitive));
+  model.meshes.push_back(std::move(gltf_mesh));
+  tinygltf::Node node;
+  node.name = "object";
+  node.mesh = static_cast<int>(model.meshes.size() - 1);
+  model.nodes.push_back(std::move(node));
+  model.scenes[0].nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+}
+
 void AddChannel(tinygltf::Animation* animation, int time_accessor, int output_accessor, int node, const char* path) {
   tinygltf::AnimationSampler sampler;
   sampler.input = time_accessor;
@@ -281,10 +327,19 @@ Status EncodeGltfAnimation(const Clip& clip, const GltfExportOptions& options, b
     return Invalid("capsule_radius must be positive and finite");
   }
   if (!IsValidUtf8(options.animation_name)) return Invalid("animation_name is not valid UTF-8");
+  if (const TriangleMesh* m = options.scene_mesh) {
+    for (uint32_t i : m->indices) {
+      if (i >= m->positions.size()) return Invalid("scene_mesh has an index out of range");
+    }
+    for (const math::Vec3& p : m->positions) {
+      if (!p.allFinite()) return Invalid("scene_mesh has a non-finite vertex");
+    }
+  }
   try {  // tinygltf's JSON layer allocates and may throw; nothing may escape the runtime
     GltfBuilder builder;
     AddJointNodes(clip, &builder.model());
     if (options.include_body) AddBody(clip.skeleton, options, &builder);
+    if (options.scene_mesh != nullptr && options.scene_mesh->TriangleCount() > 0) AddSceneMesh(*options.scene_mesh, &builder);
     AddAnimation(clip, options, &builder);
     if (builder.model().buffers[0].data.size() > std::numeric_limits<uint32_t>::max() - 1024) {
       return Status::Error(ROAM_ERROR_UNSUPPORTED, "glTF export: buffer larger than 4 GiB");

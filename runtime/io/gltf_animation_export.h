@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/status.h"
+#include "geometry/mesh.h"
 #include "motion/clip.h"
 
 namespace roam {
@@ -16,6 +17,9 @@ struct GltfExportOptions {
   int capsule_segments = 12;     // vertices around each capsule (3..256)
   bool include_body = true;      // false: joints and animation only
   std::string animation_name = "clip";
+  // Optional static mesh (the seat a goal pose sits on), written as the root node "object"
+  // after the capsule nodes, in world coordinates. Not owned; must outlive the call.
+  const TriangleMesh* scene_mesh = nullptr;
 };
 
 // Layout of the file, which readers and tests can rely on:

@@ -74,7 +74,7 @@ TEST_CASE("SPD queries: deterministic per seed, and bad input is refused") {
   const auto a = Build(options, 0.5f), b = Build(options, 0.5f);
   options.seed = 2;
   const auto c = Build(options, 0.5f);
-  CHECK(a.size() == 350);
+  CHECK(a.size() == 70);  // 35 groups × the default 2 samples
   float same = 0.0f, different = 0.0f;
   for (size_t i = 0; i < a.size(); ++i) {
     same = std::max(same, (a[i].offset - b[i].offset).norm());

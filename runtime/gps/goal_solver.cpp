@@ -1,0 +1,185 @@
+#include "gps/goal_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "math/rotation.h"
+#include "ndf/ndf_encoder.h"
+#include "skeleton/forward_kinematics.h"
+
+namespace roam::gps {
+namespace {
+
+constexpr float kSnapColumnRadius = 0.10f;  // metres
+constexpr float kSnapLayer = 0.02f;         // height bins of the column histogram
+constexpr float kPi = 3.14159265358979f;
+
+// The reference pose turned by `yaw` about +Y, its hips put at snap + R·hip_offset.
+SpdPose StartPose(const PreparedReference& reference, const math::Vec3& snap, float yaw) {
+  const math::Quat turn(Eigen::AngleAxisf(yaw, math::Vec3::UnitY()));
+  SpdPose pose = reference.source.pose;
+  pose.rotations[0] = math::RotationVectorFromQuat(turn * math::QuatFromRotationVector(pose.rotations[0]));
+  pose.root_translation = snap + turn * reference.hip_offset;
+  return pose;
+}
+
+}  // namespace
+
+math::Vec3 SeatSnapPoint(std::span<const math::Vec3> cloud) {
+  if (cloud.empty()) return math::Vec3::Zero();
+  math::Vec3 centre = math::Vec3::Zero();
+  for (const math::Vec3& p : cloud) centre += p;
+  centre /= static_cast<float>(cloud.size());
+  // The column around the centroid; widen it until it holds a few points.
+  std::vector<float> heights;
+  for (float radius = kSnapColumnRadius; heights.size() < 8 && radius < 100.0f; radius *= 2.0f) {
+    heights.clear();
+    for (const math::Vec3& p : cloud) {
+      if (std::hypot(p.x() - centre.x(), p.z() - centre.z()) <= radius) heights.push_back(p.y());
+    }
+  }
+  if (heights.empty()) return centre;
+  const float low = *std::min_element(heights.begin(), heights.end());
+  const float high = *std::max_element(heights.begin(), heights.end());
+  const int bins = std::max(1, static_cast<int>(std::ceil((high - low) / kSnapLayer)) + 1);
+  std::vector<int> count(bins, 0);
+  for (float h : heights) ++count[std::min(bins - 1, static_cast<int>((h - low) / kSnapLayer))];
+  const int most = *std::max_element(count.begin(), count.end());
+  // A seat's top is a dense horizontal layer; a backrest spreads over many bins thinly.
+  int top = bins - 1;
+  while (top > 0 && 2 * count[top] < most) --top;
+  float sum = 0.0f;
+  int n = 0;
+  for (float h : heights) {
+    if (std::min(bins - 1, static_cast<int>((h - low) / kSnapLayer)) == top) sum += h, ++n;
+  }
+  return math::Vec3(centre.x(), sum / static_cast<float>(std::max(n, 1)), centre.z());
+}
+
+float PrincipalYaw(std::span<const math::Vec3> cloud) {
+  double mx = 0, mz = 0;
+  for (const math::Vec3& p : cloud) mx += p.x(), mz += p.z();
+  const double n = static_cast<double>(std::max<size_t>(cloud.size(), 1));
+  mx /= n, mz /= n;
+  double cxx = 0, czz = 0, cxz = 0;
+  for (const math::Vec3& p : cloud) {
+    const double dx = p.x() - mx, dz = p.z() - mz;
+    cxx += dx * dx, czz += dz * dz, cxz += dx * dz;
+  }
+  // Major axis direction (cos a, sin a) in (x, z); a yaw φ about +Y takes +x to (cos φ, −sin φ).
+  const double a = 0.5 * std::atan2(2.0 * cxz, cxx - czz);
+  double yaw = std::fmod(-a, static_cast<double>(kPi));
+  if (yaw < 0) yaw += kPi;
+  return static_cast<float>(yaw);
+}
+
+Status PrepareReference(const ndf::NdfModel& model, const GoalReference& reference, const JointLimits& limits,
+                        const SpdQueryOptions& query_options, PreparedReference* out) {
+  if (out == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "PrepareReference: out is null");
+  if (reference.cloud.size() < 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "PrepareReference: the reference cloud has < 64 points");
+  ndf::ObjectLatent latent;
+  ROAM_RETURN_IF_ERROR(ndf::EncodeCloud(model, reference.cloud, &latent));
+  PreparedReference prepared;
+  prepared.source = reference;
+  ROAM_RETURN_IF_ERROR(BuildSpdQueries(CanonicalSkeleton(), query_options, latent.norm.scale, &prepared.queries));
+  ROAM_RETURN_IF_ERROR(ComputeSpdDescriptors(model, latent, prepared.queries, reference.pose, &prepared.descriptors));
+  prepared.priors.limits = limits;
+  CanonicalJointPositions(reference.pose.rotations, prepared.priors.canonical_reference);
+  float floor = std::numeric_limits<float>::infinity();
+  for (const math::Vec3& p : reference.cloud) floor = std::min(floor, p.y());
+  {
+    std::array<math::Quat, kCanonicalJointCount> local, world;
+    std::array<math::Vec3, kCanonicalJointCount> positions;
+    for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(reference.pose.rotations[j]);
+    ForwardKinematicsJob fk{&CanonicalSkeleton(), reference.pose.root_translation, local, {}, world, positions};
+    fk.Run();
+    for (int side = 0; side < 2; ++side) {
+      const int joint = SoleJoint(positions, side);
+      const float sole = positions[joint].y() - (joint == kLeftFoot || joint == kRightFoot ? kCanonicalAnkleHeight : 0.0f) - floor;
+      prepared.priors.planted_sole_height[side] = sole <= kPlantedFootHeight ? std::max(sole, 0.0f) : -1.0f;
+    }
+  }
+  prepared.hip_offset = reference.pose.root_translation - SeatSnapPoint(reference.cloud);
+  prepared.principal_yaw = PrincipalYaw(reference.cloud);
+  *out = std::move(prepared);
+  return Status::Ok();
+}
+
+GoalOptions DefaultGoalOptions() {
+  GoalOptions options;
+  std::vector<SpdStage>& stages = options.schedule.stages;  // the paper's three, then ours on top
+  stages[0].iterations = 150;  // the paper's 250 gave the same poses (docs/gps.md "Speed")
+  for (size_t i = 0; i < stages.size(); ++i) {
+    SpdWeights& w = stages[i].weights;
+    stages[i].patience = 10;
+    w.floor = kDefaultFloorWeight;
+    w.clearance = kDefaultClearanceWeight;
+    w.foot_contact = kDefaultFootContactWeight;
+    w.footprint = kDefaultFootprintWeight;
+    if (i > 0) {
+      // After the root stage the body stays where it was placed; only the limbs adapt,
+      // under the priors (without them the descriptor term drags the hips off the seat).
+      stages[i].translation_scale = 0.0f;
+      w.angle_limits = kDefaultAngleLimitWeight;
+      w.pose_prior = kDefaultPosePriorWeight;
+    }
+  }
+  return options;
+}
+
+Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& reference, const ndf::ObjectLatent& target,
+                     std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out) {
+  if (energy == nullptr || out == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: energy or out is null");
+  if (options.schedule.stages.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: no stages");
+  if (options.yaw_starts < 1 || options.yaw_starts > 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: yaw_starts must be 1..64");
+  if (target_cloud.size() < 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: the target cloud has < 64 points");
+  ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
+  // The object stands on the floor: its lowest point is the floor of E_f and E_k.
+  float floor = std::numeric_limits<float>::infinity();
+  for (const math::Vec3& p : target_cloud) floor = std::min(floor, p.y());
+  const math::Vec3 snap = SeatSnapPoint(target_cloud);
+  const float base_yaw = PrincipalYaw(target_cloud) - reference.principal_yaw;
+
+  GoalOptions floored = options;
+  for (SpdStage& stage : floored.schedule.stages) stage.weights.floor_height = floor;
+  SpdOptimizerOptions first = floored.schedule;
+  first.cancel = options.cancel;
+  first.stages.resize(1);
+  const int root_iterations = first.stages[0].iterations;
+  first.stages[0].iterations = std::min(root_iterations, std::max(options.screen_iterations, 0));
+  GoalResult result;
+  SpdResult best;
+  float best_energy = std::numeric_limits<float>::infinity();
+  for (int k = 0; k < options.yaw_starts; ++k) {
+    const float yaw = base_yaw + 2.0f * kPi * static_cast<float>(k) / static_cast<float>(options.yaw_starts);
+    SpdResult trial;
+    ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, StartPose(reference, snap, yaw), first, &trial));
+    result.iterations += trial.iterations;
+    if (trial.stage_energy.back() < best_energy) {
+      best_energy = trial.stage_energy.back();
+      best = std::move(trial);
+      result.chosen_start = k;
+      result.start_yaw = yaw;
+    }
+  }
+  result.stage_energy = best.stage_energy;
+  result.pose = best.pose;
+  {
+    // The chosen start finishes the root stage, then runs the remaining stages.
+    SpdOptimizerOptions rest = floored.schedule;
+    rest.cancel = options.cancel;
+    rest.stages[0].iterations = root_iterations - first.stages[0].iterations;
+    result.stage_energy.clear();
+    SpdResult refined;
+    ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, best.pose, rest, &refined));
+    result.iterations += refined.iterations;
+    result.stage_energy.insert(result.stage_energy.end(), refined.stage_energy.begin(), refined.stage_energy.end());
+    result.pose = refined.pose;
+  }
+  result.energy = result.stage_energy.back();
+  *out = std::move(result);
+  return Status::Ok();
+}
+
+}  // namespace roam::gps

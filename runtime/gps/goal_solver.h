@@ -1,0 +1,69 @@
+// One goal pose: a reference pair transferred onto a target object (paper §3.1, DESIGN.md §2).
+// Beyond the paper: the start is tried at several yaws about the target (chosen by energy
+// after the root stage), so a seat in any orientation works; stages stop early once the
+// energy stops falling; the run can be cancelled between iterations.
+//
+// Equivariance: every choice is tied to the object, not to the world frame. The start
+// position comes from the cloud's centroid and seat height, the start yaws from its
+// principal horizontal axis, and FPS and the NDF are rigid-motion invariant. So a
+// yaw-rotated and translated seat gets the same pose, rotated and translated with it.
+#pragma once
+#include <atomic>
+#include <span>
+#include <vector>
+
+#include "gps/goal_references.h"
+#include "gps/spd_optimizer.h"
+#include "ndf/ndf.h"
+
+namespace roam::gps {
+
+// A reference pair made ready for solving: its queries, its SPD on its own object, its
+// priors and where it sits relative to the object's snap point. Immutable once built, so
+// any number of solver threads can share one.
+struct PreparedReference {
+  GoalReference source;
+  std::vector<SpdQuery> queries;
+  std::vector<float> descriptors;  // ψ_ref, D per query
+  SpdPriors priors;
+  math::Vec3 hip_offset = math::Vec3::Zero();  // reference hips − reference snap point (world)
+  float principal_yaw = 0.0f;                  // the reference cloud's principal horizontal axis
+};
+
+Status PrepareReference(const ndf::NdfModel& model, const GoalReference& reference, const JointLimits& limits,
+                        const SpdQueryOptions& query_options, PreparedReference* out);
+
+// Where a cloud's seat is: x, z of the centroid and the height of the highest dense
+// horizontal layer of points in a 10 cm column there (a seat's top, not its backrest).
+math::Vec3 SeatSnapPoint(std::span<const math::Vec3> cloud);
+// Angle about +Y of the cloud's principal horizontal axis, in [0, π).
+float PrincipalYaw(std::span<const math::Vec3> cloud);
+
+struct GoalOptions {
+  SpdOptimizerOptions schedule = PaperSpdSchedule();  // stage 0 is run once per yaw start
+  int yaw_starts = 4;  // evenly spaced about the principal axis; 1 = the principal axis only
+  // Each start runs this many root-stage iterations; only the best start finishes the stage.
+  int screen_iterations = 30;
+  const std::atomic<bool>* cancel = nullptr;
+};
+
+// The service's schedule: the paper's three stages with our extra terms and early stopping
+// (docs/gps.md "Schedule").
+GoalOptions DefaultGoalOptions();
+
+struct GoalResult {
+  SpdPose pose;
+  std::vector<float> stage_energy;  // the chosen start's energy after each stage
+  float energy = 0.0f;              // the final total energy
+  int iterations = 0;               // over every start and stage
+  int chosen_start = 0;
+  float start_yaw = 0.0f;           // radians about +Y, relative to the reference pose
+};
+
+// Solves for `target` (encoded with `model`; `target_cloud` is the cloud it was encoded from,
+// used for the snap point and principal axis). `energy` is the caller's per-thread
+// workspace. ROAM_ERROR_CANCELLED when options.cancel becomes true.
+Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& reference, const ndf::ObjectLatent& target,
+                     std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out);
+
+}  // namespace roam::gps

@@ -1,0 +1,236 @@
+// roam-goalcheck: solves goal poses on seats with the runtime's solver and measures them
+// (sdk/seats/goal_metrics.h): the figures of docs/gps.md "Report".
+//   roam-goalcheck --bundle FILE.roam --seats DIR [--action sit|lie] [--random-transform SEED]
+//                  [--out DIR] [--csv FILE]      (the 36 shared seats, or any OBJ folder)
+//   roam-goalcheck --bundle FILE.roam --procedural N [--category chair|sofa2|...] [--seed S] ...
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bundle/bundle_io.h"
+#include "geometry/surface_sampling.h"
+#include "gps/goal_solver.h"
+#include "io/file_io.h"
+#include "io/gltf_animation_export.h"
+#include "io/gltf_mesh_import.h"
+#include "math/rotation.h"
+#include "ndf/ndf_bundle.h"
+#include "ndf/ndf_encoder.h"
+#include "seats/goal_metrics.h"
+#include "seats/seat_generator.h"
+
+namespace {
+
+using namespace roam;
+using namespace roam::sdk;
+namespace fs = std::filesystem;
+using math::Vec3;
+
+struct Seat {
+  std::string name;
+  std::string category;  // the real seats' manifest word or the generator's
+  TriangleMesh mesh;
+};
+
+const char* Arg(int argc, char** argv, const char* name) {
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (!std::strcmp(argv[i], name)) return argv[i + 1];
+  }
+  return nullptr;
+}
+
+int Fail(const Status& s) {
+  std::fprintf(stderr, "roam-goalcheck: %s\n", s.message.c_str());
+  return 1;
+}
+
+// Sofas and chaises get the sofa references; everything else the chair ones.
+bool IsSofa(const std::string& category) {
+  return category.find("sofa") != std::string::npos || category.find("couch") != std::string::npos ||
+         category.find("chaise") != std::string::npos;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const char* bundle_path = Arg(argc, argv, "--bundle");
+  const char* seats_dir = Arg(argc, argv, "--seats");
+  const char* procedural = Arg(argc, argv, "--procedural");
+  if (bundle_path == nullptr || (seats_dir == nullptr && procedural == nullptr)) {
+    std::fprintf(stderr, "usage: roam-goalcheck --bundle FILE.roam (--seats DIR | --procedural N [--category C] [--seed S])\n"
+                         "       [--action sit|lie] [--random-transform SEED] [--yaw-starts K] [--out DIR] [--csv FILE]\n");
+    return 2;
+  }
+  const std::string action = Arg(argc, argv, "--action") ? Arg(argc, argv, "--action") : "sit";
+  const char* out_dir = Arg(argc, argv, "--out");
+  const char* csv_path = Arg(argc, argv, "--csv");
+  const uint64_t transform_seed = Arg(argc, argv, "--random-transform") ? std::stoull(Arg(argc, argv, "--random-transform")) : 0;
+
+  bundle::ModelBundle bundle;
+  if (Status s = bundle::ReadBundleFile(bundle_path, &bundle); !s.ok()) return Fail(s);
+  const bundle::ModelData* ndf_data = nullptr;
+  const bundle::ModelData* refs_data = nullptr;
+  if (Status s = bundle.GetModelByKind("ndf", &ndf_data); !s.ok()) return Fail(s);
+  if (Status s = bundle.GetModelByKind(gps::kGoalReferencesKind, &refs_data); !s.ok()) return Fail(s);
+  ndf::NdfModel model;
+  gps::GoalReferenceSet refs;
+  if (Status s = ndf::LoadNdfModel(*ndf_data, &model); !s.ok()) return Fail(s);
+  if (Status s = gps::LoadGoalReferences(*refs_data, &refs); !s.ok()) return Fail(s);
+  std::vector<gps::PreparedReference> prepared(refs.references.size());
+  gps::SpdQueryOptions query_options;
+  if (const char* n = Arg(argc, argv, "--samples")) query_options.samples_per_group = std::stoi(n);
+  for (size_t i = 0; i < prepared.size(); ++i) {
+    if (Status s = gps::PrepareReference(model, refs.references[i], refs.limits, query_options, &prepared[i]); !s.ok()) return Fail(s);
+  }
+  auto pick = [&](const std::string& category) -> const gps::PreparedReference* {
+    const std::string want = action == "lie" ? "lie" : "sit";
+    const std::string kind = IsSofa(category) ? "sofa" : "chair";
+    for (const auto& p : prepared) {
+      if (gps::GoalActionName(p.source.action) == want && p.source.category == kind) return &p;
+    }
+    for (const auto& p : prepared) {
+      if (gps::GoalActionName(p.source.action) == want) return &p;
+    }
+    return nullptr;
+  };
+
+  std::vector<Seat> seats;
+  if (seats_dir != nullptr) {
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(seats_dir)) {
+      if (e.path().extension() == ".obj") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    std::string manifest;
+    io::ReadWholeFile((fs::path(seats_dir) / "manifest.json").string(), &manifest);
+    for (const fs::path& f : files) {
+      Seat seat;
+      seat.name = f.stem().string();
+      // The manifest's category of this file ("category": "sofa"), found by text search.
+      const size_t at = manifest.find("\"" + f.filename().string() + "\"");
+      const size_t key = manifest.find("\"category\"", at == std::string::npos ? manifest.size() : at);
+      if (key != std::string::npos) {
+        const size_t q1 = manifest.find('"', key + 10), q2 = manifest.find('"', q1 + 1);
+        seat.category = manifest.substr(q1 + 1, q2 - q1 - 1);
+      }
+      if (Status s = ImportMeshFile(f.string(), &seat.mesh); !s.ok()) return Fail(s);
+      seats.push_back(std::move(seat));
+    }
+  } else {
+    const int n = std::stoi(procedural);
+    const uint64_t first = Arg(argc, argv, "--seed") ? std::stoull(Arg(argc, argv, "--seed")) : 900000;
+    const char* category = Arg(argc, argv, "--category");
+    for (int i = 0; i < n; ++i) {
+      GeneratedSeat g = category ? GenerateSeat(*ParseSeatCategory(category), first + i) : RandomSeat(first + i);
+      seats.push_back({std::string(SeatCategoryName(g.params.category)) + "_" + std::to_string(first + i),
+                       SeatCategoryName(g.params.category), g.shape.ToMesh()});
+    }
+  }
+
+  gps::GoalOptions options = gps::DefaultGoalOptions();
+  if (const char* k = Arg(argc, argv, "--yaw-starts")) options.yaw_starts = std::stoi(k);
+  if (const char* k = Arg(argc, argv, "--screen")) options.screen_iterations = std::stoi(k);
+  if (const char* k = Arg(argc, argv, "--stages")) options.schedule.stages.resize(std::stoi(k));
+  if (const char* k = Arg(argc, argv, "--rotation-rate")) options.schedule.rotation_rate = std::stof(k);
+  if (const char* k = Arg(argc, argv, "--root-iterations")) options.schedule.stages[0].iterations = std::stoi(k);
+  if (const char* k = Arg(argc, argv, "--patience")) {
+    for (auto& stage : options.schedule.stages) stage.patience = std::stoi(k);
+  }
+  if (const char* k = Arg(argc, argv, "--translation-rate")) options.schedule.translation_rate = std::stof(k);
+  if (const char* k = Arg(argc, argv, "--late-translation")) {
+    for (size_t i = 1; i < options.schedule.stages.size(); ++i) options.schedule.stages[i].translation_scale = std::stof(k);
+  }
+  if (const char* k = Arg(argc, argv, "--clearance")) {
+    for (auto& stage : options.schedule.stages) stage.weights.clearance = std::stof(k);
+  }
+  // Tuning knobs (docs/gps.md "Weights"): λ per stage as "stage:floor:angle:prior" lists.
+  for (int i = 1; i + 1 < argc; ++i) {
+    if (std::strcmp(argv[i], "--stage-weights") != 0) continue;
+    int stage = 0;
+    float f = 0, a = 0, r = 0;
+    if (std::sscanf(argv[i + 1], "%d:%f:%f:%f", &stage, &f, &a, &r) == 4 && stage >= 0 && stage < static_cast<int>(options.schedule.stages.size())) {
+      options.schedule.stages[stage].weights.floor = f;
+      options.schedule.stages[stage].weights.angle_limits = a;
+      options.schedule.stages[stage].weights.pose_prior = r;
+    }
+  }
+  gps::SpdEnergy energy;
+  std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
+  if (csv) std::fprintf(csv, "seat,category,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,energy,iterations,ms\n");
+  std::printf("%-36s %-9s %-10s %7s %4s %6s %6s %6s %8s %5s %6s\n", "seat", "category", "reference", "hip_clr", "in", "pen", "foot",
+              "facing", "energy", "iters", "ms");
+  std::vector<double> times;
+  if (out_dir) fs::create_directories(out_dir);
+  for (size_t i = 0; i < seats.size(); ++i) {
+    Seat& seat = seats[i];
+    // Optional random rigid motion (yaw about +Y, horizontal shift): the pose must follow it.
+    Vec3 front = Vec3::UnitZ();
+    if (transform_seed != 0) {
+      Xoshiro256 rng(Xoshiro256::Derive(transform_seed, i));
+      const float yaw = rng.Uniform(0.0f, 6.2831853f);
+      const float dx = rng.Uniform(-2.0f, 2.0f);
+      const float dz = rng.Uniform(-2.0f, 2.0f);
+      const Eigen::AngleAxisf turn(yaw, Vec3::UnitY());
+      for (Vec3& p : seat.mesh.positions) p = turn * p + Vec3(dx, 0.0f, dz);
+      front = turn * front;
+    }
+    PointCloud cloud;
+    SurfaceSamplingOptions sampling;
+    sampling.count = 2000;
+    sampling.seed = 7 + i;
+    if (Status s = SampleSurface(seat.mesh, sampling, &cloud); !s.ok()) return Fail(s);
+    const gps::PreparedReference* reference = pick(seat.category);
+    if (reference == nullptr) return Fail(Status::Error(ROAM_ERROR_UNSUPPORTED, "no reference for action " + action));
+    const auto start = std::chrono::steady_clock::now();
+    ndf::ObjectLatent latent;
+    gps::GoalResult result;
+    Status s = ndf::EncodeCloud(model, cloud.points, &latent);
+    if (s.ok()) s = gps::SolveGoalPose(model, *reference, latent, cloud.points, options, &energy, &result);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!s.ok()) return Fail(s);
+    times.push_back(ms);
+    std::unique_ptr<GoalPoseJudge> judge;
+    if (Status js = GoalPoseJudge::Create(seat.mesh, front, 0.0f, &judge); !js.ok()) return Fail(js);
+    const GoalPoseMetrics m = judge->Measure(result.pose);
+    std::printf("%-36s %-9s %-10s %7.3f %4d %6.3f %6.3f %6.2f %8.2f %5d %6.0f\n", seat.name.c_str(), seat.category.c_str(),
+                reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos,
+                result.energy, result.iterations, ms);
+    if (Arg(argc, argv, "--verbose")) {
+      std::unique_ptr<WindingNumberTree> tree;
+      WindingNumberTree::Build(seat.mesh, 2.0f, &tree);
+      const std::vector<Vec3> p = JointPositions(result.pose);
+      std::printf("   inside:");
+      for (int j = 0; j < kCanonicalJointCount; ++j) {
+        if (tree->WindingNumber(p[j]) > 0.5) std::printf(" %s", CanonicalSkeleton().joint_names[j].c_str());
+      }
+      std::printf("\n");
+    }
+    if (csv) {
+      std::fprintf(csv, "%s,%s,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(),
+                   reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos,
+                   result.energy, result.iterations, ms);
+    }
+    if (out_dir) {
+      Clip still;
+      still.skeleton = CanonicalSkeleton();
+      still.AddFrame();
+      still.root_translations[0] = result.pose.root_translation;
+      for (int j = 0; j < kCanonicalJointCount; ++j) still.Rotation(0, j) = math::QuatFromRotationVector(result.pose.rotations[j]);
+      GltfExportOptions gltf;
+      gltf.scene_mesh = &seat.mesh;
+      if (Status es = ExportGltfAnimation(still, gltf, (fs::path(out_dir) / (seat.name + ".glb")).string()); !es.ok()) return Fail(es);
+    }
+  }
+  if (csv) std::fclose(csv);
+  std::sort(times.begin(), times.end());
+  if (!times.empty()) {
+    std::printf("time per goal pose (encode + solve, 1 thread): median %.0f ms, p90 %.0f ms over %zu seats\n", times[times.size() / 2],
+                times[std::min(times.size() - 1, times.size() * 9 / 10)], times.size());
+  }
+  return 0;
+}
