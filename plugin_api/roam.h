@@ -351,6 +351,7 @@ typedef struct roam_goal_result {
   uint32_t iterations;                         /* optimiser iterations over all starts and stages */
   float milliseconds;                          /* wall time of the solve on its worker */
   char reference_name[ROAM_NAME_CAPACITY];     /* which reference pair was used */
+  char message[160];                           /* why it failed ("" on success) */
 } roam_goal_result;
 
 static inline roam_goal_result roam_goal_result_default(void) {

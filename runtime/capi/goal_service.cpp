@@ -50,6 +50,9 @@ GoalService::~GoalService() {
 roam_result GoalService::Submit(std::shared_ptr<GoalRequest> request, uint32_t* ticket) {
   std::lock_guard lock(mutex_);
   if (queue_.size() + running_ >= max_pending_) return ROAM_ERROR_QUEUE_FULL;
+  request->result.struct_size = sizeof(roam_goal_result);
+  request->result.action = request->action;
+  request->result.status = ROAM_NOT_READY;
   const uint32_t id = tickets_.Insert(request);
   if (id == 0) return ROAM_ERROR_CAPACITY;
   queue_.emplace_back(id, std::move(request));
@@ -97,6 +100,7 @@ roam_result GoalService::Cancel(uint32_t ticket) {
   if (request->state == GoalRequest::State::kQueued) {
     std::erase_if(queue_, [&](const auto& entry) { return entry.first == ticket; });
     request->result.status = ROAM_ERROR_CANCELLED;
+    std::strncpy(request->result.message, "cancelled before it started", sizeof request->result.message - 1);
     EndLocked(request, ticket);
   }
   return ROAM_OK;  // a running request ends as cancelled at its next iteration
@@ -157,9 +161,7 @@ void GoalService::WorkerLoop() {
 
 void GoalService::Solve(GoalRequest& request, gps::SpdEnergy& energy) {
   const auto start = std::chrono::steady_clock::now();
-  roam_goal_result& out = request.result;
-  out.struct_size = sizeof(roam_goal_result);
-  out.action = request.action;
+  roam_goal_result& out = request.result;  // only this worker writes it while running
   std::strncpy(out.reference_name, request.reference->source.name.c_str(), ROAM_NAME_CAPACITY - 1);
   Status status = CatchAsStatus("goal pose", ROAM_ERROR_INTERNAL, [&]() -> Status {
     std::shared_ptr<const gps::PreparedReference> prepared = request.reference->prepared;
@@ -183,6 +185,7 @@ void GoalService::Solve(GoalRequest& request, gps::SpdEnergy& energy) {
     return Status::Ok();
   });
   out.status = status.code;
+  std::strncpy(out.message, status.message.c_str(), sizeof out.message - 1);
   out.milliseconds = std::chrono::duration<float, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 

@@ -39,8 +39,8 @@ struct SpdWeights {
   float floor_height = 0.0f;                // G_y, metres
   float angle_limits = 0.0f;                // λ_a (needs SpdPriors::limits)
   float pose_prior = 0.0f;                  // λ_r (needs SpdPriors::canonical_reference)
-  float clearance = 0.0f;                   // λ_c: body points closer than body_radius to an obstacle point
-  float body_radius = 0.05f;                // metres, the capsule radius of every bone
+  float clearance = 0.0f;                   // λ_c: body capsules reaching an obstacle point
+  float body_scale = 1.0f;                  // × the canonical body's capsule radii (spd_energy.cpp)
   float foot_contact = 0.0f;                // λ_k: soles kept at the reference's height above the floor
   float footprint = 0.0f;                   // λ_t: hips kept over the obstacle's horizontal footprint
   SpdWeights() { group.fill(1.0f); }

@@ -2,12 +2,14 @@
 // exactly as a game engine would.
 //   roam_host info
 //   roam_host retarget --input CLIP(.bvh | .amc --asf FILE) --out FILE.gltf [--bvh FILE.bvh] [--fps N]
+//   roam_host goal --object FILE --out pose.json [...]   (goal_command.cpp)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
 
+#include "host_common.h"
 #include "roam.h"
 
 namespace {
@@ -16,10 +18,14 @@ void PrintLog(roam_log_level level, roam_log_item, const char* message, void*) {
   if (level <= ROAM_LOG_WARNING) std::fprintf(stderr, "[roam] %s\n", message);
 }
 
+}  // namespace
+
 // Creates a context whose errors are printed; exits on failure (a sample may be blunt).
-roam_context* CreateContext() {
+roam_context* CreateContext(const char* bundle_path, uint32_t worker_threads) {
   roam_context_desc desc = roam_context_desc_default();
   desc.logger.func = PrintLog;
+  desc.bundle_path = bundle_path;
+  desc.worker_threads = worker_threads;
   roam_context* ctx = nullptr;
   if (roam_result r = roam_context_create(&desc, &ctx); r != ROAM_OK) {
     std::fprintf(stderr, "roam_context_create failed: %s\n", roam_result_string(r));
@@ -28,16 +34,7 @@ roam_context* CreateContext() {
   return ctx;
 }
 
-// --name value pairs after the subcommand.
-struct Args {
-  std::vector<std::pair<std::string, std::string>> values;
-  const char* Get(const char* name) const {
-    for (const auto& [k, v] : values) {
-      if (k == name) return v.c_str();
-    }
-    return nullptr;
-  }
-};
+namespace {
 
 bool ParseArgs(int argc, char** argv, int first, Args* out) {
   for (int i = first; i < argc; i += 2) {
@@ -56,7 +53,7 @@ int Info() {
               ROAM_VERSION_PATCH(lib), ROAM_VERSION_MAJOR(ROAM_ABI_VERSION), ROAM_VERSION_MINOR(ROAM_ABI_VERSION),
               ROAM_VERSION_PATCH(ROAM_ABI_VERSION));
   std::printf("  runtime frame rate %.0f fps\n", ROAM_RUNTIME_FPS);
-  roam_context* ctx = CreateContext();
+  roam_context* ctx = CreateContext(nullptr, 0);
   roam_skeleton_info skeleton = roam_skeleton_info_default();
   if (roam_get_skeleton(ctx, &skeleton) != ROAM_OK) {
     std::fprintf(stderr, "%s\n", roam_context_last_error(ctx));
@@ -69,7 +66,7 @@ int Info() {
     std::printf("    %2u %-14s parent %-14s offset (%6.3f %6.3f %6.3f)\n", j, skeleton.names[j], p < 0 ? "-" : skeleton.names[p],
                 skeleton.rest_offsets[j][0], skeleton.rest_offsets[j][1], skeleton.rest_offsets[j][2]);
   }
-  std::printf("  model bundle: none installed (this build has no trained models yet)\n");
+  std::printf("  default model bundle: %s\n", kDefaultBundlePath);
   roam_context_destroy(ctx);
   return 0;
 }
@@ -81,7 +78,7 @@ int Retarget(const Args& args) {
     std::fprintf(stderr, "usage: roam_host retarget --input CLIP(.bvh|.amc --asf FILE) --out FILE.gltf [--bvh FILE.bvh] [--fps N]\n");
     return 2;
   }
-  roam_context* ctx = CreateContext();
+  roam_context* ctx = CreateContext(nullptr, 0);
   roam_clip_desc desc = roam_clip_desc_default();
   desc.path = input;
   desc.asf_path = args.Get("--asf");
@@ -119,11 +116,15 @@ int main(int argc, char** argv) {
   if (!ParseArgs(argc, argv, 2, &args)) return 2;
   if (std::strcmp(command, "info") == 0) return Info();
   if (std::strcmp(command, "retarget") == 0) return Retarget(args);
+  if (std::strcmp(command, "goal") == 0) return Goal(args);
   std::fprintf(stderr,
                "usage: roam_host <command> [options]\n"
                "  info                                   versions, canonical skeleton, model bundle\n"
                "  retarget --input CLIP --out FILE.gltf  import a .bvh (or .amc with --asf FILE), retarget onto the\n"
                "           [--asf FILE] [--bvh FILE.bvh]  canonical skeleton, write glTF (and BVH)\n"
-               "           [--fps N]\n");
+               "           [--fps N]\n"
+               "  goal --object FILE(.obj|.gltf|.glb)     goal pose on a seat (see samples/host/goal_command.cpp)\n"
+               "       --out pose.json [--gltf FILE] [--action sit|lie] [--category chair|sofa] [--yaw DEG]\n"
+               "       [--translate X,Y,Z] [--seed N] [--threads N] [--bundle FILE.roam]\n");
   return 2;
 }

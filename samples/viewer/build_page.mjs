@@ -1,6 +1,6 @@
 #!/usr/bin/env node
 // Builds a self-contained viewer page that opens straight from disk (file://):
-//   node samples/viewer/build_page.mjs --gltf FILE.gltf|.glb [--seat FILE.obj|.gltf|.glb] [--title TEXT] --out DIR
+//   node samples/viewer/build_page.mjs --gltf FILE.gltf|.glb [--seat FILE.obj|.gltf|.glb] [--title TEXT] [--view side|front] --out DIR
 // Writes DIR/index.html, DIR/viewer.js (the bundle from dist/) and DIR/scene.js, which holds
 // all model data in window.ROAM_SCENE because the page may not fetch() local files.
 import { copyFileSync, existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -8,7 +8,7 @@ import { basename, dirname, extname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const here = dirname(fileURLToPath(import.meta.url));
-const usage = 'usage: node build_page.mjs --gltf FILE.gltf|.glb [--seat FILE.obj|.gltf|.glb] [--title TEXT] --out DIR';
+const usage = 'usage: node build_page.mjs --gltf FILE.gltf|.glb [--seat FILE.obj|.gltf|.glb] [--title TEXT] [--view side|front] --out DIR';
 
 function die(message) {
   console.error(`build_page: ${message}`);
@@ -19,7 +19,7 @@ function parseArgs(argv) {
   const opts = {};
   for (let i = 0; i < argv.length; i++) {
     const key = argv[i].replace(/^--/, '');
-    if (!['gltf', 'seat', 'title', 'out'].includes(key) || argv[i + 1] === undefined) die(usage);
+    if (!['gltf', 'seat', 'title', 'view', 'out'].includes(key) || argv[i + 1] === undefined) die(usage);
     opts[key] = argv[++i];
   }
   if (!opts.gltf || !opts.out) die(usage);
@@ -92,6 +92,10 @@ if (main.type === 'obj') die(`${opts.gltf}: the character must be .gltf or .glb`
 const title = opts.title ?? basename(opts.gltf, extname(opts.gltf));
 const scene = { title, ...(main.type === 'glb' ? { glb: main.base64 } : { gltf: main.text }) };
 if (opts.seat) scene.seat = loadModel(opts.seat);
+if (opts.view) {
+  if (!['side', 'front'].includes(opts.view)) die(usage);
+  scene.view = opts.view;
+}
 
 const out = resolve(opts.out);
 mkdirSync(out, { recursive: true });

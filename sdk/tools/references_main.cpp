@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -183,39 +184,51 @@ bool BuildSitPair(const Clip& clip, int frame, SeatCategory category, const char
   return Finish(out, how);
 }
 
-// The last frame of a lie-down-on-floor clip, turned so the body runs along x with the head
-// towards −x, raised by the sofa's seat height (the floor becomes the sitting surface) and
-// centred on a three-seat sofa long enough to hold it.
-bool BuildLiePair(const Clip& clip, const char* name, Pair* out) {
-  const int frame = clip.FrameCount() - 1;
-  std::vector<Vec3> p = FramePositions(clip, frame);
-  const Vec3 body = p[kHead] - p[kHips];
-  const float yaw = -0.5f * static_cast<float>(M_PI) - std::atan2(body.x(), body.z());  // hips->head to −x
-  gps::SpdPose pose = PoseOf(clip, frame, yaw);
-  p = Positions(pose);
-  float lo = INFINITY, hi = -INFINITY, bottom = INFINITY;
-  for (const Vec3& q : p) lo = std::min(lo, q.x()), hi = std::max(hi, q.x()), bottom = std::min(bottom, q.y());
-  const float extent = hi - lo;
-  float best = INFINITY;
-  for (uint64_t seed = 1; seed < 4000; ++seed) {
-    GeneratedSeat seat = GenerateSeat(SeatCategory::kSofa3, seed);
-    const SeatParams& s = seat.params;
-    if (s.width < extent + 0.1f || s.back == BackStyle::kNone) continue;
-    const float score = std::abs(s.seat_height - 0.42f) + (s.arms ? 0.0f : 0.05f);
-    if (score < best) best = score, out->seat = std::move(seat), out->seed = seed;
+// The last frame of a lie-down-on-floor clip, turned so the body runs along x, raised by the
+// sofa's seat height (the floor becomes the sitting surface) and centred on a three-seat
+// sofa long enough to hold it. Of every candidate clip and both head directions, the one
+// whose joints reach least into the sofa wins (arms spread on the floor would otherwise go
+// into the backrest).
+bool BuildLiePair(std::span<const Clip> clips, std::span<const std::string> clip_names, const char* name, Pair* out) {
+  float best_depth = INFINITY;
+  for (size_t c = 0; c < clips.size(); ++c) {
+    const Clip& clip = clips[c];
+    const int frame = clip.FrameCount() - 1;
+    for (const float head_side : {-1.0f, 1.0f}) {
+      std::vector<Vec3> p = FramePositions(clip, frame);
+      const Vec3 body = p[kHead] - p[kHips];
+      const float yaw = head_side * 0.5f * static_cast<float>(M_PI) - std::atan2(body.x(), body.z());  // hips->head to head_side·x
+      gps::SpdPose pose = PoseOf(clip, frame, yaw);
+      p = Positions(pose);
+      float lo = INFINITY, hi = -INFINITY, bottom = INFINITY;
+      for (const Vec3& q : p) lo = std::min(lo, q.x()), hi = std::max(hi, q.x()), bottom = std::min(bottom, q.y());
+      Pair candidate;
+      float best = INFINITY;
+      for (uint64_t seed = 1; seed < 4000; ++seed) {
+        GeneratedSeat seat = GenerateSeat(SeatCategory::kSofa3, seed);
+        const SeatParams& s = seat.params;
+        if (s.width < hi - lo + 0.1f || s.back == BackStyle::kNone) continue;
+        const float score = std::abs(s.seat_height - 0.42f) + (s.arms ? 0.0f : 0.05f);
+        if (score < best) best = score, candidate.seat = std::move(seat), candidate.seed = seed;
+      }
+      if (!std::isfinite(best)) continue;
+      const SeatParams& s = candidate.seat.params;
+      Translate(&pose, Vec3(-0.5f * (lo + hi), s.seat_height - bottom + 0.01f, s.sit_z - p[kHips].z()));
+      const float depth = Penetration(candidate.seat.shape, Positions(pose));
+      if (depth >= best_depth) continue;
+      best_depth = depth;
+      candidate.reference.name = name;
+      candidate.reference.action = gps::GoalAction::kLie;
+      candidate.reference.category = "sofa";
+      candidate.reference.pose = pose;
+      char how[256];
+      std::snprintf(how, sizeof how, "%s last frame (lying on the floor), head to %sx, raised onto the seat; sofa3 seed %llu",
+                    clip_names[c].c_str(), head_side < 0 ? "-" : "+", static_cast<unsigned long long>(candidate.seed));
+      candidate.how = how;
+      *out = std::move(candidate);
+    }
   }
-  if (!std::isfinite(best)) return false;
-  const SeatParams& s = out->seat.params;
-  Translate(&pose, Vec3(-0.5f * (lo + hi), s.seat_height - bottom + 0.01f, s.sit_z - p[kHips].z()));
-  out->reference.name = name;
-  out->reference.action = gps::GoalAction::kLie;
-  out->reference.category = "sofa";
-  out->reference.pose = pose;
-  char how[256];
-  std::snprintf(how, sizeof how, "last frame (lying on the floor) turned head to -x, raised onto the seat; sofa3 seed %llu",
-                static_cast<unsigned long long>(out->seed));
-  out->how = how;
-  return Finish(out, how);
+  return std::isfinite(best_depth) && Finish(out, out->how.c_str());
 }
 
 }  // namespace
@@ -279,7 +292,11 @@ int main(int argc, char** argv) {
   if (chair_frame < 0) return 1;
   if (!BuildSitPair(clips[0], chair_frame, SeatCategory::kChair, "sit_chair", "chair", &pairs[0])) return 1;
   if (!BuildSitPair(clips[0], chair_frame, SeatCategory::kSofa2, "sit_sofa", "sofa", &pairs[1])) return 1;
-  if (!BuildLiePair(clips[5], "lie_sofa", &pairs[2])) return 1;  // HDM_bd_lieDownFloor_001
+  // The 20 HDM05 clips follow the 5 CMU ones.
+  if (!BuildLiePair(std::span<const Clip>(clips).subspan(5, amc.size()), std::span<const std::string>(clip_names).subspan(5, amc.size()),
+                    "lie_sofa", &pairs[2])) {
+    return 1;
+  }
 
   bundle::ModelBundle bundle;
   if (Status s = bundle::ReadBundleFile(bundle_path, &bundle); !s.ok()) {
@@ -292,7 +309,7 @@ int main(int argc, char** argv) {
                                             "per-component min/max of local rotation vectors, relaxed by 10 degrees");
   model.metadata.SetString("ref0.source", "CMU 113_15 (sit in chair and get up): " + pairs[0].how);
   model.metadata.SetString("ref1.source", "CMU 113_15 (sit in chair and get up): " + pairs[1].how);
-  model.metadata.SetString("ref2.source", "HDM05 HDM_bd_lieDownFloor_001: " + pairs[2].how);
+  model.metadata.SetString("ref2.source", "HDM05: " + pairs[2].how);
   model.metadata.SetString("licence", "CMU: free for any use incl. products; HDM05: free for research, see docs/data-licences.md; "
                                       "Bandai (limits only): CC BY-NC 4.0");
   std::erase_if(bundle.models, [](const bundle::ModelData& m) { return m.kind == gps::kGoalReferencesKind; });

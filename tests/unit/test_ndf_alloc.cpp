@@ -178,9 +178,10 @@ TEST_CASE("ndf alloc: encode, evaluate and gradient allocate nothing after warm-
   }
 }
 
-TEST_CASE("ndf alloc: one goal-pose energy + gradient evaluation allocates nothing after Prepare") {
+TEST_CASE("ndf alloc: one goal-pose energy + gradient evaluation (every term on) allocates nothing after Prepare") {
   const ndf::NdfModel model = test::RandomModel(5);
-  const ndf::ObjectLatent object = test::Encode(model, test::SeatCloud(600, 3));
+  const std::vector<math::Vec3> cloud = test::SeatCloud(600, 3);
+  const ndf::ObjectLatent object = test::Encode(model, cloud);
   std::vector<gps::SpdQuery> queries;
   REQUIRE(gps::BuildSpdQueries(CanonicalSkeleton(), {}, object.norm.scale, &queries).ok());
   gps::SpdPose pose;
@@ -188,14 +189,21 @@ TEST_CASE("ndf alloc: one goal-pose energy + gradient evaluation allocates nothi
   std::vector<float> reference;
   const Status described = gps::ComputeSpdDescriptors(model, object, queries, pose, &reference);
   REQUIRE_MESSAGE(described.ok(), described.message);
+  // Every term on, as in the service's final stage.
+  gps::SpdPriors priors;
+  gps::CanonicalJointPositions(pose.rotations, priors.canonical_reference);
+  priors.planted_sole_height = {0.0f, 0.0f};
+  gps::SpdWeights weights;
+  weights.floor = weights.angle_limits = weights.pose_prior = weights.clearance = weights.foot_contact = weights.footprint = 1.0f;
   gps::SpdEnergy energy;
-  REQUIRE(energy.Prepare(&model, &object, queries, reference).ok());
+  REQUIRE(energy.Prepare(&model, &object, queries, reference, &priors, cloud).ok());
   pose.rotations[kSpine].x() = 0.2f;
   gps::SpdTerms terms;
   gps::SpdPose gradient;
-  REQUIRE(energy.Evaluate(pose, {}, &terms, &gradient).ok());  // warm-up
-  CHECK(CountAllocations([&] { REQUIRE(energy.Evaluate(pose, {}, &terms, &gradient).ok()); }) == 0);
+  REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok());  // warm-up
+  CHECK(CountAllocations([&] { REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok()); }) == 0);
   CHECK(terms.descriptor > 0.0f);
+  CHECK(terms.prior > 0.0f);
 }
 
 }  // namespace

@@ -84,6 +84,70 @@ TEST_CASE("SPD energy: zero at the reference, positive away from it, gradient ma
   }
 }
 
+// The terms beyond E_d (floor, angle limits, canonical-pose prior, body clearance, planted
+// feet, footprint), each switched on where it is active, agree with finite differences.
+TEST_CASE("SPD energy: every regulariser's gradient matches finite differences") {
+  Setup s;
+  const std::vector<Vec3> cloud = test::SeatCloud(800, 2);
+  gps::SpdPriors priors;
+  gps::CanonicalJointPositions(s.reference_pose.rotations, priors.canonical_reference);
+  for (int j = 0; j < kCanonicalJointCount; ++j) {  // tight limits around the reference: any change violates them
+    priors.limits.lower[j] = s.reference_pose.rotations[j] - Vec3::Constant(0.02f);
+    priors.limits.upper[j] = s.reference_pose.rotations[j] + Vec3::Constant(0.02f);
+  }
+  priors.planted_sole_height = {0.0f, 0.02f};
+  gps::SpdEnergy energy;
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference, &priors, cloud).ok());
+  gps::SpdWeights weights;
+  weights.floor = 50.0f;
+  weights.floor_height = 0.3f;
+  weights.angle_limits = 10.0f;
+  weights.pose_prior = 10.0f;
+  weights.clearance = 50.0f;
+  weights.body_scale = 2.0f;  // a thick body, so many capsules reach the seat's points
+  weights.foot_contact = 20.0f;
+  weights.footprint = 20.0f;
+
+  std::mt19937 rng(5);
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  auto random_direction = [&] {
+    gps::SpdPose d;
+    d.root_translation = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+    for (auto& r : d.rotations) r = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+    return d;
+  };
+  for (const Vec3& shift : {Vec3(0.0f, -0.05f, 0.0f), Vec3(1.2f, 0.0f, 0.4f)}) {  // on the seat, then beside it
+    gps::SpdPose pose = Step(s.reference_pose, random_direction(), 1.0f);
+    pose.root_translation += shift;
+    gps::SpdTerms terms;
+    gps::SpdPose gradient;
+    REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok());
+    MESSAGE("E_f " << terms.floor << " E_a " << terms.angle << " E_r " << terms.prior << " E_c " << terms.clearance << " E_k "
+                   << terms.foot << " E_t " << terms.footprint);
+    CHECK(terms.floor > 0.0f);
+    CHECK(terms.angle > 0.0f);
+    CHECK(terms.prior > 0.0f);
+    CHECK(terms.foot > 0.0f);
+    if (shift.x() == 0.0f) CHECK(terms.clearance > 0.0f);
+    else CHECK(terms.footprint > 0.0f);
+    const float h = 1e-3f;
+    for (int trial = 0; trial < 4; ++trial) {
+      const gps::SpdPose d = random_direction();
+      gps::SpdTerms plus, minus;
+      REQUIRE(energy.Evaluate(Step(pose, d, h), weights, &plus, nullptr).ok());
+      REQUIRE(energy.Evaluate(Step(pose, d, -h), weights, &minus, nullptr).ok());
+      const float fd = (plus.Total() - minus.Total()) / (2.0f * h);
+      const float analytic = Dot(gradient, d);
+      CHECK(std::abs(fd - analytic) <= 0.005f * std::abs(analytic) + 1e-2f);
+    }
+  }
+  // E_a / E_r without priors is refused rather than silently ignored.
+  gps::SpdEnergy bare;
+  REQUIRE(bare.Prepare(&s.model, &s.object, s.queries, s.reference).ok());
+  gps::SpdTerms terms;
+  CHECK(bare.Evaluate(s.reference_pose, weights, &terms, nullptr).code == ROAM_ERROR_INVALID_ARGUMENT);
+}
+
 TEST_CASE("SPD energy: the floor term pushes joints up, and bad input is refused") {
   Setup s;
   gps::SpdEnergy energy;

@@ -67,14 +67,17 @@ function countJoints(json) {
   return anim ? new Set(anim.channels.map((c) => c.target.node)).size : 0;
 }
 
-function frameCamera(camera, controls, box) {
+function frameCamera(camera, controls, box, view) {
   const centre = box.getCenter(new THREE.Vector3());
   // Look from the side of the direction of travel, a little ahead and above,
   // so a walk reads as a walk rather than a figure moving toward the lens.
   const travel = new THREE.Vector3(box.max.x - box.min.x, 0, box.max.z - box.min.z);
   const along = travel.x > travel.z ? new THREE.Vector3(1, 0, 0) : new THREE.Vector3(0, 0, 1);
   const side = new THREE.Vector3(along.z, 0, -along.x);
-  const dir = side.add(along.multiplyScalar(0.35)).add(new THREE.Vector3(0, 0.45, 0)).normalize();
+  // 'front': from the +Z side, where a seat's sitter faces (DESIGN.md §4), a little to the right.
+  const dir = view === 'front'
+    ? new THREE.Vector3(0.45, 0.5, 1).normalize()
+    : side.add(along.multiplyScalar(0.35)).add(new THREE.Vector3(0, 0.45, 0)).normalize();
   const right = new THREE.Vector3().crossVectors(new THREE.Vector3(0, 1, 0), dir).normalize();
   const up = new THREE.Vector3().crossVectors(dir, right);
   // Closest distance along dir at which every corner of the box is inside the frustum
@@ -160,7 +163,7 @@ async function main() {
   const camera = new THREE.PerspectiveCamera(40, container.clientWidth / container.clientHeight, 0.01, 1000);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.enableDamping = true;
-  frameCamera(camera, controls, bounds);
+  frameCamera(camera, controls, bounds, data.view);
 
   // Playback UI: play/pause and a slider over the keyframes.
   const playBtn = document.getElementById('play');
