@@ -82,3 +82,16 @@ set_tests_properties(host.retarget PROPERTIES PASS_REGULAR_EXPRESSION "195 frame
                      FIXTURES_SETUP host_walk_gltf)
 add_test(NAME host.retarget_missing_file COMMAND roam_host retarget --input /no/such.bvh --out ${CMAKE_CURRENT_BINARY_DIR}/output/x.gltf)
 set_tests_properties(host.retarget_missing_file PROPERTIES WILL_FAIL TRUE)
+
+# roam_host goal on a test chair placed in the world; pose.json must follow its schema.
+set(test_chair ${CMAKE_CURRENT_SOURCE_DIR}/data/seats/chair_910000.obj)
+add_test(NAME host.goal COMMAND roam_host goal --object ${test_chair} --yaw 30 --translate 0.5,0.2,-1
+         --out ${CMAKE_CURRENT_BINARY_DIR}/output/host_pose.json --gltf ${CMAKE_CURRENT_BINARY_DIR}/output/host_pose.glb)
+set_tests_properties(host.goal PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*host_pose.json.*wrote .*host_pose.glb"
+                     FIXTURES_SETUP host_pose)
+add_test(NAME host.goal_pose_json COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/check_pose_json.py
+         ${CMAKE_CURRENT_BINARY_DIR}/output/host_pose.json 0.455 0.2)
+set_tests_properties(host.goal_pose_json PROPERTIES FIXTURES_REQUIRED host_pose)
+add_test(NAME host.goal_bad_object COMMAND roam_host goal --object ${CMAKE_CURRENT_BINARY_DIR}/output/missing.obj
+         --out ${CMAKE_CURRENT_BINARY_DIR}/output/never.json)
+set_tests_properties(host.goal_bad_object PROPERTIES WILL_FAIL TRUE)
