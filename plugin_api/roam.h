@@ -302,9 +302,10 @@ typedef enum roam_action {
 } roam_action;
 
 typedef enum roam_seat_category {
-  ROAM_SEAT_ANY = 0,     /* sit: the chair reference; lie: the sofa reference */
-  ROAM_SEAT_CHAIR = 1,
-  ROAM_SEAT_SOFA = 2
+  ROAM_SEAT_ANY = 0,     /* every pair of the action is tried; the lowest energy wins */
+  ROAM_SEAT_CHAIR = 1,   /* a seat with a backrest for one */
+  ROAM_SEAT_SOFA = 2,
+  ROAM_SEAT_STOOL = 3    /* no backrest: stools, benches */
 } roam_seat_category;
 
 typedef struct roam_goal_reference { uint32_t id; } roam_goal_reference;
@@ -314,7 +315,8 @@ typedef struct roam_goal_ticket { uint32_t id; } roam_goal_ticket;
 #define ROAM_CANONICAL_JOINT_COUNT 27
 
 /* A host's own reference pair: a pose (canonical skeleton) on an object. Goals for the same
- * action and category then use it instead of the built-in pair (the newest one wins). */
+ * action and category then use it instead of the built-in pair (the newest one wins; with
+ * ROAM_SEAT_ANY, the newest pair of each category is a candidate). */
 typedef struct roam_goal_reference_desc {
   uint32_t struct_size;
   roam_action action;
@@ -368,10 +370,12 @@ typedef struct roam_goal_desc {
   uint32_t struct_size;
   roam_object object;
   roam_action action;               /* 0: ROAM_ACTION_SIT */
-  roam_seat_category category;      /* which built-in/host pair; see roam_seat_category */
+  roam_seat_category category;      /* which pair(s) to transfer; see roam_seat_category */
   roam_goal_reference reference;    /* {0}: chosen by action and category */
   uint32_t seed;                    /* query sampling seed; 0: 1. Same seed, same pose */
   uint32_t yaw_starts;              /* starting orientations tried; 0: 4, at most 64 */
+  uint32_t threads;                 /* threads screening the starts (the worker + threads-1 of
+                                       its own); 0: 1. The pose does not depend on it */
   roam_goal_callback callback;      /* optional */
   void* user_data;
 } roam_goal_desc;

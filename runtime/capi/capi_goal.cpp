@@ -1,4 +1,5 @@
 // Objects, reference pairs and the asynchronous goal-pose service through the C ABI.
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -33,24 +34,27 @@ roam_result NoModels(roam_context* ctx, const char* function) {
                    std::string(function) + ": the context has no model bundle (set roam_context_desc.bundle_path)");
 }
 
-roam_seat_category CategoryOf(const std::string& word) {
-  if (word == "chair") return ROAM_SEAT_CHAIR;
-  if (word == "sofa") return ROAM_SEAT_SOFA;
-  return ROAM_SEAT_ANY;
-}
 
-// The newest pair registered for (action, category); ANY means the action's usual seat.
-std::shared_ptr<const StoredReference> PickReference(roam_context* ctx, roam_action action, roam_seat_category category) {
+// The candidate pairs of a request: for a category, its newest pair (else the action's
+// newest); for ROAM_SEAT_ANY, the newest pair of every category of the action.
+std::vector<std::shared_ptr<const StoredReference>> PickReferences(roam_context* ctx, roam_action action, roam_seat_category category) {
   const gps::GoalAction want = action == ROAM_ACTION_LIE ? gps::GoalAction::kLie : gps::GoalAction::kSit;
-  if (category == ROAM_SEAT_ANY) category = action == ROAM_ACTION_LIE ? ROAM_SEAT_SOFA : ROAM_SEAT_CHAIR;
-  std::shared_ptr<const StoredReference> fallback;
+  std::vector<std::shared_ptr<const StoredReference>> picked, fallback;
   for (auto it = ctx->reference_order.rbegin(); it != ctx->reference_order.rend(); ++it) {
     const std::shared_ptr<const StoredReference>* ref = ctx->references.Get(*it);
     if (ref == nullptr || (*ref)->source.action != want) continue;
-    if ((*ref)->category == category) return *ref;
-    if (!fallback) fallback = *ref;
+    if (fallback.empty()) fallback.push_back(*ref);
+    const bool seen = std::any_of(picked.begin(), picked.end(), [&](const auto& p) { return p->category == (*ref)->category; });
+    if ((category == ROAM_SEAT_ANY || (*ref)->category == category) && !seen) picked.push_back(*ref);
   }
-  return fallback;
+  return picked.empty() ? fallback : picked;
+}
+
+roam_seat_category CategoryOf(const std::string& word) {
+  if (word == "chair") return ROAM_SEAT_CHAIR;
+  if (word == "sofa") return ROAM_SEAT_SOFA;
+  if (word == "stool") return ROAM_SEAT_STOOL;
+  return ROAM_SEAT_ANY;
 }
 
 Status AddReference(roam_context* ctx, gps::GoalReference source, roam_seat_category category, uint32_t* id) {
@@ -189,7 +193,7 @@ ROAM_API roam_result roam_goal_reference_create(roam_context* ctx, const roam_go
     out_reference->id = 0;
     if (!ctx->ndf) return roam::capi::NoModels(ctx, "roam_goal_reference_create");
     if (desc->action != ROAM_ACTION_SIT && desc->action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
-    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_SOFA) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
+    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
     if (desc->local_rotations == nullptr) return roam::capi::Invalid(ctx, "desc->local_rotations is NULL");
     const std::shared_ptr<const roam::capi::StoredObject>* object = ctx->objects.Get(desc->object.id);
     if (object == nullptr) return roam::capi::StaleHandle(ctx, "object", desc->object.id);
@@ -205,7 +209,7 @@ ROAM_API roam_result roam_goal_reference_create(roam_context* ctx, const roam_go
     roam::gps::GoalReference ref;
     ref.name = desc->name ? desc->name : "host_reference";
     ref.action = desc->action == ROAM_ACTION_LIE ? roam::gps::GoalAction::kLie : roam::gps::GoalAction::kSit;
-    ref.category = desc->category == ROAM_SEAT_SOFA ? "sofa" : desc->category == ROAM_SEAT_CHAIR ? "chair" : "any";
+    ref.category = desc->category == ROAM_SEAT_SOFA ? "sofa" : desc->category == ROAM_SEAT_CHAIR ? "chair" : desc->category == ROAM_SEAT_STOOL ? "stool" : "any";
     ref.pose = roam::gps::SpdPose::FromLocal(root, local);
     ref.cloud = (*object)->cloud;
     uint32_t id = 0;
@@ -225,8 +229,9 @@ ROAM_API roam_result roam_goal_submit(roam_context* ctx, const roam_goal_desc* d
     if (!ctx->goals) return roam::capi::NoModels(ctx, "roam_goal_submit");
     const roam_action action = desc->action == 0 ? ROAM_ACTION_SIT : desc->action;
     if (action != ROAM_ACTION_SIT && action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
-    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_SOFA) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
+    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
     if (desc->yaw_starts > 64) return roam::capi::Invalid(ctx, "desc->yaw_starts is above 64");
+    if (desc->threads > 64) return roam::capi::Invalid(ctx, "desc->threads is above 64");
     const std::shared_ptr<const roam::capi::StoredObject>* object = ctx->objects.Get(desc->object.id);
     if (object == nullptr) return roam::capi::StaleHandle(ctx, "object", desc->object.id);
     auto request = std::make_shared<roam::capi::GoalRequest>();
@@ -234,10 +239,10 @@ ROAM_API roam_result roam_goal_submit(roam_context* ctx, const roam_goal_desc* d
     if (desc->reference.id != 0) {
       const std::shared_ptr<const roam::capi::StoredReference>* ref = ctx->references.Get(desc->reference.id);
       if (ref == nullptr) return roam::capi::StaleHandle(ctx, "reference", desc->reference.id);
-      request->reference = *ref;
+      request->references = {*ref};
     } else {
-      request->reference = roam::capi::PickReference(ctx, action, desc->category);
-      if (!request->reference) {
+      request->references = roam::capi::PickReferences(ctx, action, desc->category);
+      if (request->references.empty()) {
         return ctx->Fail(ROAM_ERROR_UNSUPPORTED, ROAM_LOG_ITEM_GENERIC,
                          std::string("roam_goal_submit: no reference pair for action ") + (action == ROAM_ACTION_LIE ? "lie" : "sit"));
       }
@@ -245,6 +250,7 @@ ROAM_API roam_result roam_goal_submit(roam_context* ctx, const roam_goal_desc* d
     request->action = action;
     request->seed = desc->seed ? desc->seed : 1;
     request->yaw_starts = desc->yaw_starts ? static_cast<int>(desc->yaw_starts) : 4;
+    request->threads = desc->threads ? static_cast<int>(desc->threads) : 1;
     request->callback = desc->callback;
     request->user_data = desc->user_data;
     uint32_t ticket = 0;

@@ -162,21 +162,27 @@ void GoalService::WorkerLoop() {
 void GoalService::Solve(GoalRequest& request, gps::SpdEnergy& energy) {
   const auto start = std::chrono::steady_clock::now();
   roam_goal_result& out = request.result;  // only this worker writes it while running
-  std::strncpy(out.reference_name, request.reference->source.name.c_str(), ROAM_NAME_CAPACITY - 1);
   Status status = CatchAsStatus("goal pose", ROAM_ERROR_INTERNAL, [&]() -> Status {
-    std::shared_ptr<const gps::PreparedReference> prepared = request.reference->prepared;
-    if (request.seed != 1) {  // another query set: prepare the pair for it here, off the host thread
-      gps::SpdQueryOptions queries;
-      queries.seed = request.seed;
-      auto own = std::make_shared<gps::PreparedReference>();
-      ROAM_RETURN_IF_ERROR(gps::PrepareReference(*model_, request.reference->source, prepared->priors.limits, queries, own.get()));
-      prepared = std::move(own);
+    std::vector<std::shared_ptr<const gps::PreparedReference>> prepared;
+    std::vector<const gps::PreparedReference*> candidates;
+    for (const auto& reference : request.references) {
+      prepared.push_back(reference->prepared);
+      if (request.seed != 1) {  // another query set: prepare the pair for it here, off the host thread
+        gps::SpdQueryOptions queries;
+        queries.seed = request.seed;
+        auto own = std::make_shared<gps::PreparedReference>();
+        ROAM_RETURN_IF_ERROR(gps::PrepareReference(*model_, reference->source, reference->prepared->priors.limits, queries, own.get()));
+        prepared.back() = std::move(own);
+      }
+      candidates.push_back(prepared.back().get());
     }
     gps::GoalOptions options = gps::DefaultGoalOptions();
     options.yaw_starts = request.yaw_starts;
+    options.threads = request.threads;
     options.cancel = &request.cancel;
     gps::GoalResult result;
-    ROAM_RETURN_IF_ERROR(gps::SolveGoalPose(*model_, *prepared, request.object->latent, request.object->cloud, options, &energy, &result));
+    ROAM_RETURN_IF_ERROR(gps::SolveGoalPose(*model_, candidates, request.object->latent, request.object->cloud, options, &energy, &result));
+    std::strncpy(out.reference_name, request.references[result.chosen_reference]->source.name.c_str(), ROAM_NAME_CAPACITY - 1);
     FillPose(result.pose, &out);
     out.stage_count = static_cast<uint32_t>(std::min<size_t>(result.stage_energy.size(), ROAM_MAX_GOAL_STAGES));
     for (uint32_t s = 0; s < out.stage_count; ++s) out.stage_energy[s] = result.stage_energy[s];

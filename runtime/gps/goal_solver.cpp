@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "math/rotation.h"
 #include "ndf/ndf_encoder.h"
@@ -117,6 +118,7 @@ GoalOptions DefaultGoalOptions() {
     w.clearance = kDefaultClearanceWeight;
     w.foot_contact = kDefaultFootContactWeight;
     w.footprint = kDefaultFootprintWeight;
+    w.support = kDefaultSupportWeight;
     if (i > 0) {
       // After the root stage the body stays where it was placed; only the limbs adapt,
       // under the priors (without them the descriptor term drags the hips off the seat).
@@ -128,18 +130,21 @@ GoalOptions DefaultGoalOptions() {
   return options;
 }
 
-Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& reference, const ndf::ObjectLatent& target,
+Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReference* const> references, const ndf::ObjectLatent& target,
                      std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out) {
   if (energy == nullptr || out == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: energy or out is null");
+  if (references.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: no reference pair");
+  for (const PreparedReference* r : references) {
+    if (r == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: a reference pair is null");
+  }
   if (options.schedule.stages.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: no stages");
   if (options.yaw_starts < 1 || options.yaw_starts > 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: yaw_starts must be 1..64");
   if (target_cloud.size() < 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: the target cloud has < 64 points");
-  ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
   // The object stands on the floor: its lowest point is the floor of E_f and E_k.
   float floor = std::numeric_limits<float>::infinity();
   for (const math::Vec3& p : target_cloud) floor = std::min(floor, p.y());
   const math::Vec3 snap = SeatSnapPoint(target_cloud);
-  const float base_yaw = PrincipalYaw(target_cloud) - reference.principal_yaw;
+  const float target_yaw = PrincipalYaw(target_cloud);
 
   GoalOptions floored = options;
   for (SpdStage& stage : floored.schedule.stages) stage.weights.floor_height = floor;
@@ -148,38 +153,65 @@ Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& refere
   first.stages.resize(1);
   const int root_iterations = first.stages[0].iterations;
   first.stages[0].iterations = std::min(root_iterations, std::max(options.screen_iterations, 0));
-  GoalResult result;
-  SpdResult best;
-  float best_energy = std::numeric_limits<float>::infinity();
-  for (int k = 0; k < options.yaw_starts; ++k) {
-    const float yaw = base_yaw + 2.0f * kPi * static_cast<float>(k) / static_cast<float>(options.yaw_starts);
-    SpdResult trial;
-    ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, StartPose(reference, snap, yaw), first, &trial));
-    result.iterations += trial.iterations;
-    if (trial.stage_energy.back() < best_energy) {
-      best_energy = trial.stage_energy.back();
-      best = std::move(trial);
-      result.chosen_start = k;
-      result.start_yaw = yaw;
+
+  // Screen every (pair, yaw start) trial, in parallel when asked; each trial is independent.
+  const int starts = options.yaw_starts;
+  const int trial_count = static_cast<int>(references.size()) * starts;
+  std::vector<SpdResult> trials(trial_count);
+  std::vector<Status> statuses(trial_count);
+  auto yaw_of = [&](int t) {
+    const PreparedReference& ref = *references[t / starts];
+    return target_yaw - ref.principal_yaw + 2.0f * kPi * static_cast<float>(t % starts) / static_cast<float>(starts);
+  };
+  auto screen = [&](SpdEnergy* e, int first_trial, int step) {
+    for (int t = first_trial; t < trial_count; t += step) {
+      const PreparedReference& ref = *references[t / starts];
+      statuses[t] = e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud);
+      if (statuses[t].ok()) statuses[t] = OptimizeSpdPose(*e, StartPose(ref, snap, yaw_of(t)), first, &trials[t]);
     }
+  };
+  const int threads = std::clamp(options.threads, 1, trial_count);
+  if (threads == 1) {
+    screen(energy, 0, 1);
+  } else {
+    std::vector<SpdEnergy> helpers(threads - 1);
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back([&, t] { screen(&helpers[t - 1], t, threads); });
+    screen(energy, 0, threads);
+    for (std::thread& t : pool) t.join();
   }
-  result.stage_energy = best.stage_energy;
-  result.pose = best.pose;
-  {
-    // The chosen start finishes the root stage, then runs the remaining stages.
-    SpdOptimizerOptions rest = floored.schedule;
-    rest.cancel = options.cancel;
-    rest.stages[0].iterations = root_iterations - first.stages[0].iterations;
-    result.stage_energy.clear();
-    SpdResult refined;
-    ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, best.pose, rest, &refined));
-    result.iterations += refined.iterations;
-    result.stage_energy.insert(result.stage_energy.end(), refined.stage_energy.begin(), refined.stage_energy.end());
-    result.pose = refined.pose;
+  GoalResult result;
+  int chosen = 0;
+  float best_energy = std::numeric_limits<float>::infinity();
+  for (int t = 0; t < trial_count; ++t) {
+    ROAM_RETURN_IF_ERROR(statuses[t]);
+    result.iterations += trials[t].iterations;
+    if (trials[t].stage_energy.back() < best_energy) best_energy = trials[t].stage_energy.back(), chosen = t;
   }
+  result.chosen_reference = chosen / starts;
+  result.chosen_start = chosen % starts;
+  result.start_yaw = yaw_of(chosen);
+  const PreparedReference& reference = *references[result.chosen_reference];
+
+  // The chosen trial finishes the root stage, then runs the remaining stages.
+  ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
+  SpdOptimizerOptions rest = floored.schedule;
+  rest.cancel = options.cancel;
+  rest.stages[0].iterations = root_iterations - first.stages[0].iterations;
+  SpdResult refined;
+  ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, trials[chosen].pose, rest, &refined));
+  result.iterations += refined.iterations;
+  result.stage_energy = refined.stage_energy;
+  result.pose = refined.pose;
   result.energy = result.stage_energy.back();
   *out = std::move(result);
   return Status::Ok();
+}
+
+Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& reference, const ndf::ObjectLatent& target,
+                     std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out) {
+  const PreparedReference* one[] = {&reference};
+  return SolveGoalPose(model, one, target, target_cloud, options, energy, out);
 }
 
 }  // namespace roam::gps

@@ -43,7 +43,10 @@ struct GoalOptions {
   SpdOptimizerOptions schedule = PaperSpdSchedule();  // stage 0 is run once per yaw start
   int yaw_starts = 4;  // evenly spaced about the principal axis; 1 = the principal axis only
   // Each start runs this many root-stage iterations; only the best start finishes the stage.
-  int screen_iterations = 30;
+  int screen_iterations = 20;
+  // Threads for the yaw-start screening (the caller's plus threads − 1 started per solve).
+  // The result does not depend on it: every start is solved alone, ties go to the lower start.
+  int threads = 1;
   const std::atomic<bool>* cancel = nullptr;
 };
 
@@ -56,6 +59,7 @@ struct GoalResult {
   std::vector<float> stage_energy;  // the chosen start's energy after each stage
   float energy = 0.0f;              // the final total energy
   int iterations = 0;               // over every start and stage
+  int chosen_reference = 0;        // index into the candidate pairs
   int chosen_start = 0;
   float start_yaw = 0.0f;           // radians about +Y, relative to the reference pose
 };
@@ -64,6 +68,10 @@ struct GoalResult {
 // used for the snap point and principal axis). `energy` is the caller's per-thread
 // workspace. ROAM_ERROR_CANCELLED when options.cancel becomes true.
 Status SolveGoalPose(const ndf::NdfModel& model, const PreparedReference& reference, const ndf::ObjectLatent& target,
+                     std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out);
+// The same over several candidate pairs (say a chair with and one without a backrest): every
+// pair is screened at every yaw start, and the lowest screened energy picks the pair too.
+Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReference* const> references, const ndf::ObjectLatent& target,
                      std::span<const math::Vec3> target_cloud, const GoalOptions& options, SpdEnergy* energy, GoalResult* out);
 
 }  // namespace roam::gps

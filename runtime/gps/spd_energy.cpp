@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "math/rotation.h"
@@ -197,6 +198,27 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
     if (out > 0.0f) {
       terms->footprint = weights.footprint * out * out;
       position_gradients_[kHips] += (2.0f * weights.footprint * out / d.norm()) * d;
+    }
+  }
+  // λ_s max(0, d − 2 cm)², d = horizontal distance from the hips to the nearest obstacle
+  // point 2–30 cm below them: the body rests on something.
+  terms->support = 0.0f;
+  if (weights.support > 0.0f && !obstacle_.empty()) {
+    const math::Vec3& hips = positions_[kHips];
+    float best = std::numeric_limits<float>::infinity();
+    math::Vec3 towards = math::Vec3::Zero();
+    for (const math::Vec3& p : obstacle_) {
+      const float below = hips.y() - p.y();
+      if (below < 0.02f || below > 0.30f) continue;
+      const float d2 = (p.x() - hips.x()) * (p.x() - hips.x()) + (p.z() - hips.z()) * (p.z() - hips.z());
+      if (d2 < best) best = d2, towards = math::Vec3(hips.x() - p.x(), 0.0f, hips.z() - p.z());
+    }
+    if (std::isfinite(best)) {
+      const float d = std::sqrt(best), excess = d - 0.02f;
+      if (excess > 0.0f) {
+        terms->support = weights.support * excess * excess;
+        position_gradients_[kHips] += (2.0f * weights.support * excess / d) * towards;
+      }
     }
   }
   terms->clearance = 0.0f;

@@ -43,6 +43,7 @@ struct SpdWeights {
   float body_scale = 1.0f;                  // × the canonical body's capsule radii (spd_energy.cpp)
   float foot_contact = 0.0f;                // λ_k: soles kept at the reference's height above the floor
   float footprint = 0.0f;                   // λ_t: hips kept over the obstacle's horizontal footprint
+  float support = 0.0f;                     // λ_s: obstacle points right below the hips (a seat under them)
   SpdWeights() { group.fill(1.0f); }
 };
 
@@ -54,7 +55,8 @@ struct SpdTerms {
   float clearance = 0.0f;   // λ_c E_c (beyond the paper: body capsules against the object's points)
   float foot = 0.0f;        // λ_k E_k (beyond the paper: planted feet stay planted)
   float footprint = 0.0f;   // λ_t E_t (beyond the paper: one sits or lies on the object, not beside it)
-  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint; }
+  float support = 0.0f;     // λ_s E_s (beyond the paper: ... and on a surface, not in front of it)
+  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint + support; }
 };
 
 // What E_a and E_r compare against: the joint limits and the reference pose's canonical joint

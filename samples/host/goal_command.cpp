@@ -1,5 +1,5 @@
 // roam_host goal: a goal pose on one seat, through the public C ABI only.
-//   roam_host goal --object FILE(.obj|.gltf|.glb) [--action sit|lie] [--category chair|sofa]
+//   roam_host goal --object FILE(.obj|.gltf|.glb) [--action sit|lie] [--category chair|sofa|stool]
 //                  [--yaw DEG] [--translate X,Y,Z] [--seed N] [--threads N] [--bundle FILE]
 //                  --out pose.json [--gltf FILE]
 // The object is turned by --yaw about +Y, then moved by --translate; the pose comes back in
@@ -58,7 +58,7 @@ bool WritePoseJson(const char* path, const roam_skeleton_info& skeleton, const r
 int Usage() {
   std::fprintf(stderr,
                "usage: roam_host goal --object FILE(.obj|.gltf|.glb) --out pose.json [--gltf FILE] [--action sit|lie]\n"
-               "                      [--category chair|sofa] [--yaw DEG] [--translate X,Y,Z] [--seed N] [--threads N]\n"
+               "                      [--category chair|sofa|stool] [--yaw DEG] [--translate X,Y,Z] [--seed N] [--threads N]\n"
                "                      [--bundle FILE.roam]\n");
   return 2;
 }
@@ -76,6 +76,7 @@ int Goal(const Args& args) {
   if (const char* c = args.Get("--category")) {
     if (std::strcmp(c, "chair") == 0) goal.category = ROAM_SEAT_CHAIR;
     else if (std::strcmp(c, "sofa") == 0) goal.category = ROAM_SEAT_SOFA;
+    else if (std::strcmp(c, "stool") == 0) goal.category = ROAM_SEAT_STOOL;
     else return Usage();
   }
   roam_object_desc object_desc = roam_object_desc_default();
@@ -84,9 +85,10 @@ int Goal(const Args& args) {
   if (args.Get("--translate") && !ParseVec3(args.Get("--translate"), object_desc.translation)) return Usage();
   if (const char* seed = args.Get("--seed")) goal.seed = static_cast<uint32_t>(std::strtoul(seed, nullptr, 10));
   const uint32_t threads = args.Get("--threads") ? static_cast<uint32_t>(std::atoi(args.Get("--threads"))) : 1;
+  goal.threads = threads;
   const char* bundle = args.Get("--bundle") ? args.Get("--bundle") : kDefaultBundlePath;
 
-  roam_context* ctx = CreateContext(bundle, threads);
+  roam_context* ctx = CreateContext(bundle, 1);  // one request: one worker, `threads` inside it
   int status = 1;
   roam_object object{};
   roam_goal_ticket ticket{};

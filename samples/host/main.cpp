@@ -124,7 +124,7 @@ int main(int argc, char** argv) {
                "           [--asf FILE] [--bvh FILE.bvh]  canonical skeleton, write glTF (and BVH)\n"
                "           [--fps N]\n"
                "  goal --object FILE(.obj|.gltf|.glb)     goal pose on a seat (see samples/host/goal_command.cpp)\n"
-               "       --out pose.json [--gltf FILE] [--action sit|lie] [--category chair|sofa] [--yaw DEG]\n"
+               "       --out pose.json [--gltf FILE] [--action sit|lie] [--category chair|sofa|stool] [--yaw DEG]\n"
                "       [--translate X,Y,Z] [--seed N] [--threads N] [--bundle FILE.roam]\n");
   return 2;
 }

@@ -87,16 +87,22 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < prepared.size(); ++i) {
     if (Status s = gps::PrepareReference(model, refs.references[i], refs.limits, query_options, &prepared[i]); !s.ok()) return Fail(s);
   }
-  auto pick = [&](const std::string& category) -> const gps::PreparedReference* {
+  // The pair of the seat's category, or with --any-pair every pair of the action (the solver
+  // then picks by energy, as the service does for ROAM_SEAT_ANY).
+  const bool any_pair = Arg(argc, argv, "--any-pair") != nullptr;
+  auto pick = [&](const std::string& category) {
     const std::string want = action == "lie" ? "lie" : "sit";
-    const std::string kind = IsSofa(category) ? "sofa" : "chair";
+    const std::string kind = IsSofa(category) ? "sofa" : (category == "stool" || category == "bench") ? "stool" : "chair";
+    std::vector<const gps::PreparedReference*> out;
     for (const auto& p : prepared) {
-      if (gps::GoalActionName(p.source.action) == want && p.source.category == kind) return &p;
+      if (gps::GoalActionName(p.source.action) == want && (any_pair || p.source.category == kind)) out.push_back(&p);
     }
-    for (const auto& p : prepared) {
-      if (gps::GoalActionName(p.source.action) == want) return &p;
+    if (out.empty()) {
+      for (const auto& p : prepared) {
+        if (gps::GoalActionName(p.source.action) == want) out.push_back(&p);
+      }
     }
-    return nullptr;
+    return out;
   };
 
   std::vector<Seat> seats;
@@ -135,6 +141,7 @@ int main(int argc, char** argv) {
   gps::GoalOptions options = gps::DefaultGoalOptions();
   if (const char* k = Arg(argc, argv, "--yaw-starts")) options.yaw_starts = std::stoi(k);
   if (const char* k = Arg(argc, argv, "--screen")) options.screen_iterations = std::stoi(k);
+  if (const char* k = Arg(argc, argv, "--threads")) options.threads = std::stoi(k);
   if (const char* k = Arg(argc, argv, "--stages")) options.schedule.stages.resize(std::stoi(k));
   if (const char* k = Arg(argc, argv, "--rotation-rate")) options.schedule.rotation_rate = std::stof(k);
   if (const char* k = Arg(argc, argv, "--root-iterations")) options.schedule.stages[0].iterations = std::stoi(k);
@@ -144,6 +151,9 @@ int main(int argc, char** argv) {
   if (const char* k = Arg(argc, argv, "--translation-rate")) options.schedule.translation_rate = std::stof(k);
   if (const char* k = Arg(argc, argv, "--late-translation")) {
     for (size_t i = 1; i < options.schedule.stages.size(); ++i) options.schedule.stages[i].translation_scale = std::stof(k);
+  }
+  if (const char* k = Arg(argc, argv, "--support")) {
+    for (auto& stage : options.schedule.stages) stage.weights.support = std::stof(k);
   }
   if (const char* k = Arg(argc, argv, "--clearance")) {
     for (auto& stage : options.schedule.stages) stage.weights.clearance = std::stof(k);
@@ -162,6 +172,7 @@ int main(int argc, char** argv) {
   gps::SpdEnergy energy;
   std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
   if (csv) std::fprintf(csv, "seat,category,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,energy,iterations,ms\n");
+  std::printf("(%d thread%s per goal)\n", options.threads, options.threads == 1 ? "" : "s");
   std::printf("%-36s %-9s %-10s %7s %4s %6s %6s %6s %8s %5s %6s\n", "seat", "category", "reference", "hip_clr", "in", "pen", "foot",
               "facing", "energy", "iters", "ms");
   std::vector<double> times;
@@ -184,20 +195,22 @@ int main(int argc, char** argv) {
     sampling.count = 2000;
     sampling.seed = 7 + i;
     if (Status s = SampleSurface(seat.mesh, sampling, &cloud); !s.ok()) return Fail(s);
-    const gps::PreparedReference* reference = pick(seat.category);
-    if (reference == nullptr) return Fail(Status::Error(ROAM_ERROR_UNSUPPORTED, "no reference for action " + action));
+    const std::vector<const gps::PreparedReference*> candidates = pick(seat.category);
+    if (candidates.empty()) return Fail(Status::Error(ROAM_ERROR_UNSUPPORTED, "no reference for action " + action));
     const auto start = std::chrono::steady_clock::now();
     ndf::ObjectLatent latent;
     gps::GoalResult result;
     Status s = ndf::EncodeCloud(model, cloud.points, &latent);
-    if (s.ok()) s = gps::SolveGoalPose(model, *reference, latent, cloud.points, options, &energy, &result);
+    if (s.ok()) s = gps::SolveGoalPose(model, candidates, latent, cloud.points, options, &energy, &result);
+    const gps::PreparedReference* reference = candidates[s.ok() ? result.chosen_reference : 0];
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     if (!s.ok()) return Fail(s);
     times.push_back(ms);
     std::unique_ptr<GoalPoseJudge> judge;
     if (Status js = GoalPoseJudge::Create(seat.mesh, front, 0.0f, &judge); !js.ok()) return Fail(js);
     const GoalPoseMetrics m = judge->Measure(result.pose);
-    std::printf("%-36s %-9s %-10s %7.3f %4d %6.3f %6.3f %6.2f %8.2f %5d %6.0f\n", seat.name.c_str(), seat.category.c_str(),
+    std::printf("(%d thread%s per goal)\n", options.threads, options.threads == 1 ? "" : "s");
+  std::printf("%-36s %-9s %-10s %7.3f %4d %6.3f %6.3f %6.2f %8.2f %5d %6.0f\n", seat.name.c_str(), seat.category.c_str(),
                 reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos,
                 result.energy, result.iterations, ms);
     if (Arg(argc, argv, "--verbose")) {
@@ -229,7 +242,7 @@ int main(int argc, char** argv) {
   if (csv) std::fclose(csv);
   std::sort(times.begin(), times.end());
   if (!times.empty()) {
-    std::printf("time per goal pose (encode + solve, 1 thread): median %.0f ms, p90 %.0f ms over %zu seats\n", times[times.size() / 2],
+    std::printf("time per goal pose (encode + solve): median %.0f ms, p90 %.0f ms over %zu seats\n", times[times.size() / 2],
                 times[std::min(times.size() - 1, times.size() * 9 / 10)], times.size());
   }
   return 0;

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <span>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -159,7 +160,8 @@ bool BuildSitPair(const Clip& clip, int frame, SeatCategory category, const char
   for (uint64_t seed = 1; seed < 4000; ++seed) {
     GeneratedSeat seat = GenerateSeat(category, seed);
     const SeatParams& s = seat.params;
-    if (s.back == BackStyle::kNone || s.back_slope > 0.2f) continue;
+    const bool backless = std::string_view(category_word) == "stool";
+    if ((s.back == BackStyle::kNone) != backless || s.back_slope > 0.2f) continue;
     if (category == SeatCategory::kChair && (s.arms || s.legs == LegStyle::kPanel)) continue;
     // A sofa reaching the floor, so the reference's feet stay in front of it.
     if (category != SeatCategory::kChair && s.legs != LegStyle::kPlinth) continue;
@@ -286,12 +288,13 @@ int main(int argc, char** argv) {
   for (const Clip& c : clips) frames += c.FrameCount();
   std::printf("joint limits from %zu clips, %d frames at 30 fps, relaxed by 10 degrees\n", clips.size(), frames);
 
-  std::vector<Pair> pairs(3);
+  std::vector<Pair> pairs(4);
   const int chair_frame = SettledSeatedFrame(clips[0]);  // 113_15: sit in chair and get up
   std::printf("settled seated frame of 113_15: %d\n", chair_frame);
   if (chair_frame < 0) return 1;
   if (!BuildSitPair(clips[0], chair_frame, SeatCategory::kChair, "sit_chair", "chair", &pairs[0])) return 1;
   if (!BuildSitPair(clips[0], chair_frame, SeatCategory::kSofa2, "sit_sofa", "sofa", &pairs[1])) return 1;
+  if (!BuildSitPair(clips[0], chair_frame, SeatCategory::kChair, "sit_stool", "stool", &pairs[3])) return 1;
   // The 20 HDM05 clips follow the 5 CMU ones.
   if (!BuildLiePair(std::span<const Clip>(clips).subspan(5, amc.size()), std::span<const std::string>(clip_names).subspan(5, amc.size()),
                     "lie_sofa", &pairs[2])) {
@@ -310,6 +313,7 @@ int main(int argc, char** argv) {
   model.metadata.SetString("ref0.source", "CMU 113_15 (sit in chair and get up): " + pairs[0].how);
   model.metadata.SetString("ref1.source", "CMU 113_15 (sit in chair and get up): " + pairs[1].how);
   model.metadata.SetString("ref2.source", "HDM05: " + pairs[2].how);
+  model.metadata.SetString("ref3.source", "CMU 113_15 (sit in chair and get up), on a chair without a backrest: " + pairs[3].how);
   model.metadata.SetString("licence", "CMU: free for any use incl. products; HDM05: free for research, see docs/data-licences.md; "
                                       "Bandai (limits only): CC BY-NC 4.0");
   std::erase_if(bundle.models, [](const bundle::ModelData& m) { return m.kind == gps::kGoalReferencesKind; });

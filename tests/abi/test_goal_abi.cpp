@@ -43,9 +43,10 @@ roam_object Chair(roam_context* ctx, float yaw = 0.0f, float tx = 0.0f, float ty
 }
 
 roam_goal_ticket Submit(roam_context* ctx, roam_object object, uint32_t seed = 0, roam_goal_callback callback = nullptr,
-                        void* user = nullptr) {
+                        void* user = nullptr, roam_seat_category category = ROAM_SEAT_CHAIR) {
   roam_goal_desc desc = roam_goal_desc_default();
   desc.object = object;
+  desc.category = category;
   desc.seed = seed;
   desc.callback = callback;
   desc.user_data = user;
@@ -318,17 +319,43 @@ TEST_CASE("goal ABI: a full queue and a full ticket table have their own errors;
 }
 
 TEST_CASE("goal ABI: destroying a context with pending requests frees them and does not hang") {
-  const size_t before = mallinfo2().uordblks;
-  roam_context* ctx = Create(2);
-  const roam_object chair = Chair(ctx);
   CallbackLog log;
-  for (int i = 0; i < 10; ++i) Submit(ctx, chair, 0, OnGoal, &log);
-  roam_object_destroy(ctx, chair);  // requests keep their own reference to the object
-  roam_context_destroy(ctx);        // two running, eight queued: all dropped, workers joined
+  auto round = [&] {
+    roam_context* ctx = Create(2);
+    const roam_object chair = Chair(ctx);
+    for (int i = 0; i < 10; ++i) Submit(ctx, chair, 0, OnGoal, &log);
+    roam_object_destroy(ctx, chair);  // requests keep their own reference to the object
+    roam_context_destroy(ctx);        // two running, eight queued: all dropped, workers joined
+  };
+  round();  // first use initialises the library's immutable statics (canonical skeleton, ...)
+  const size_t before = mallinfo2().uordblks;
+  round();
   const size_t after = mallinfo2().uordblks;
-  MESSAGE("heap in use before the context " << before << " B, after destroying it " << after << " B");
+  MESSAGE("heap in use before a context with 10 pending requests " << before << " B, after destroying it " << after << " B");
   CHECK(log.calls == 0);
-  CHECK(after <= before + 16 * 1024);  // one leaked object latent alone would be ~100 KB
+  // A leaked request keeps its object alive: the 2000-point cloud alone is 24 KB, the mesh more.
+  CHECK(after <= before + 16 * 1024);
+}
+
+TEST_CASE("goal ABI: ROAM_SEAT_ANY tries every sit pair and reports the one it chose") {
+  roam_context* ctx = Create(1);
+  const roam_object chair = Chair(ctx);
+  const roam_goal_ticket any = Submit(ctx, chair, 0, nullptr, nullptr, ROAM_SEAT_ANY);
+  const roam_goal_ticket stool = Submit(ctx, chair, 0, nullptr, nullptr, ROAM_SEAT_STOOL);
+  roam_goal_result a = roam_goal_result_default(), s = a;
+  REQUIRE(roam_goal_wait(ctx, any, 60000, &a) == ROAM_OK);
+  REQUIRE(roam_goal_wait(ctx, stool, 60000, &s) == ROAM_OK);
+  const std::string chosen = a.reference_name;
+  MESSAGE("ROAM_SEAT_ANY chose " << chosen << " on the test chair");
+  CHECK((chosen == "sit_chair" || chosen == "sit_sofa" || chosen == "sit_stool"));
+  CHECK(std::string(s.reference_name) == "sit_stool");
+  CHECK(a.iterations > s.iterations);  // three pairs screened instead of one
+  roam_goal_desc desc = roam_goal_desc_default();
+  desc.object = chair;
+  desc.category = static_cast<roam_seat_category>(9);
+  roam_goal_ticket bad{};
+  CHECK(roam_goal_submit(ctx, &desc, &bad) == ROAM_ERROR_INVALID_ARGUMENT);
+  roam_context_destroy(ctx);
 }
 
 TEST_CASE("goal ABI: the same seed gives bitwise the same pose on any worker; another seed still sits") {

@@ -4,8 +4,9 @@
 find_package(benchmark CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(roam_bench bench_ndf.cpp)
-target_link_libraries(roam_bench PRIVATE roam_runtime benchmark::benchmark Threads::Threads)
+add_executable(roam_bench bench_ndf.cpp bench_goal.cpp)
+target_link_libraries(roam_bench PRIVATE roam_runtime roam benchmark::benchmark Threads::Threads)
+target_compile_definitions(roam_bench PRIVATE ROAM_SDK_DIR="${PROJECT_SOURCE_DIR}/sdk" ROAM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(roam_bench PRIVATE -Wall -Wextra)
 
 add_test(NAME bench.ndf_smoke COMMAND roam_bench --benchmark_filter=BM_NdfDescriptorGradient/1/ --benchmark_min_time=0.001)
