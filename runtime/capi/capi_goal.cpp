@@ -322,12 +322,7 @@ ROAM_API roam_result roam_goal_export(roam_context* ctx, const roam_goal_result*
       stored = ctx->objects.Get(object.id);
       if (stored == nullptr) return roam::capi::StaleHandle(ctx, "object", object.id);
     }
-    const roam::gps::SpdPose pose = roam::capi::PoseFromResult(*result);
-    roam::Clip still;
-    still.skeleton = roam::CanonicalSkeleton();
-    still.AddFrame();
-    still.root_translations[0] = pose.root_translation;
-    for (int j = 0; j < roam::kCanonicalJointCount; ++j) still.Rotation(0, j) = roam::math::QuatFromRotationVector(pose.rotations[j]);
+    const roam::Clip still = roam::gps::SpdPoseClip(roam::capi::PoseFromResult(*result));
     roam::GltfExportOptions options;
     options.animation_name = "goal_pose";
     if (stored != nullptr && !(*stored)->mesh.positions.empty()) options.scene_mesh = &(*stored)->mesh;

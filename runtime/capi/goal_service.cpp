@@ -5,7 +5,6 @@
 #include <cstring>
 
 #include "math/rotation.h"
-#include "skeleton/forward_kinematics.h"
 
 namespace roam::capi {
 namespace {
@@ -13,9 +12,7 @@ namespace {
 void FillPose(const gps::SpdPose& pose, roam_goal_result* out) {
   std::array<math::Quat, kCanonicalJointCount> local, world;
   std::array<math::Vec3, kCanonicalJointCount> positions;
-  for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(pose.rotations[j]);
-  ForwardKinematicsJob fk{&CanonicalSkeleton(), pose.root_translation, local, {}, world, positions};
-  fk.Run();
+  gps::SpdPoseForwardKinematics(pose, local, world, positions);
   out->joint_count = kCanonicalJointCount;
   for (int a = 0; a < 3; ++a) out->root_translation[a] = pose.root_translation[a];
   for (int j = 0; j < kCanonicalJointCount; ++j) {

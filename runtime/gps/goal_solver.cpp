@@ -7,7 +7,6 @@
 
 #include "math/rotation.h"
 #include "ndf/ndf_encoder.h"
-#include "skeleton/forward_kinematics.h"
 
 namespace roam::gps {
 namespace {
@@ -90,11 +89,7 @@ Status PrepareReference(const ndf::NdfModel& model, const GoalReference& referen
   float floor = std::numeric_limits<float>::infinity();
   for (const math::Vec3& p : reference.cloud) floor = std::min(floor, p.y());
   {
-    std::array<math::Quat, kCanonicalJointCount> local, world;
-    std::array<math::Vec3, kCanonicalJointCount> positions;
-    for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(reference.pose.rotations[j]);
-    ForwardKinematicsJob fk{&CanonicalSkeleton(), reference.pose.root_translation, local, {}, world, positions};
-    fk.Run();
+    const std::array<math::Vec3, kCanonicalJointCount> positions = SpdPoseJointPositions(reference.pose);
     for (int side = 0; side < 2; ++side) {
       const int joint = SoleJoint(positions, side);
       const float sole = positions[joint].y() - (joint == kLeftFoot || joint == kRightFoot ? kCanonicalAnkleHeight : 0.0f) - floor;

@@ -20,13 +20,6 @@ bool Finite(const SpdPose& pose) {
   return true;
 }
 
-// FK of an SpdPose into caller-owned arrays.
-void PoseForwardKinematics(const SpdPose& pose, std::span<math::Quat> local, std::span<math::Quat> world, std::span<math::Vec3> positions) {
-  for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(pose.rotations[j]);
-  ForwardKinematicsJob fk{&CanonicalSkeleton(), pose.root_translation, local, {}, world, positions};
-  fk.Run();  // sizes are fixed by the arrays: cannot fail
-}
-
 // Capsule radii of the canonical body per joint (metres, a 1.75 m adult): the pelvis and
 // torso are thick, the limbs thinner. The three tips have none (fingertips and the top of
 // the head may rest on a surface).
@@ -74,6 +67,29 @@ float BodyClearancePenalty(std::span<const math::Vec3> positions, std::span<cons
 
 }  // namespace
 
+void SpdPoseForwardKinematics(const SpdPose& pose, std::span<math::Quat> local, std::span<math::Quat> world,
+                              std::span<math::Vec3> positions) {
+  for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(pose.rotations[j]);
+  ForwardKinematicsJob fk{&CanonicalSkeleton(), pose.root_translation, local, {}, world, positions};
+  fk.Run();  // sizes are fixed by the arrays: cannot fail
+}
+
+std::array<math::Vec3, kCanonicalJointCount> SpdPoseJointPositions(const SpdPose& pose) {
+  std::array<math::Quat, kCanonicalJointCount> local, world;
+  std::array<math::Vec3, kCanonicalJointCount> positions;
+  SpdPoseForwardKinematics(pose, local, world, positions);
+  return positions;
+}
+
+Clip SpdPoseClip(const SpdPose& pose) {
+  Clip clip;
+  clip.skeleton = CanonicalSkeleton();
+  clip.AddFrame();
+  clip.root_translations[0] = pose.root_translation;
+  for (int j = 0; j < kCanonicalJointCount; ++j) clip.Rotation(0, j) = math::QuatFromRotationVector(pose.rotations[j]);
+  return clip;
+}
+
 int SoleJoint(std::span<const math::Vec3> p, int side) {
   const int ankle = side == 0 ? kLeftFoot : kRightFoot;
   const int toe = side == 0 ? kLeftToeBase : kRightToeBase;
@@ -96,7 +112,7 @@ Status ComputeSpdDescriptors(const ndf::NdfModel& model, const ndf::ObjectLatent
   if (!Finite(pose)) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "ComputeSpdDescriptors: the pose is not finite");
   std::array<math::Quat, kCanonicalJointCount> local, world;
   std::array<math::Vec3, kCanonicalJointCount> positions;
-  PoseForwardKinematics(pose, local, world, positions);
+  SpdPoseForwardKinematics(pose, local, world, positions);
   std::vector<math::Vec3> points(queries.size());
   SpdQueryPositions(queries, world, positions, points);
   ndf::NdfQueryWorkspace workspace;
@@ -147,7 +163,7 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
   if ((weights.angle_limits > 0.0f || weights.pose_prior > 0.0f || weights.foot_contact > 0.0f) && priors_ == nullptr) {
     return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy::Evaluate: E_a / E_r / E_k switched on without priors");
   }
-  PoseForwardKinematics(pose, local_, world_, positions_);
+  SpdPoseForwardKinematics(pose, local_, world_, positions_);
   SpdQueryPositions(queries_, world_, positions_, query_positions_);
   // A weighted mean over queries, so the λ of the other terms do not depend on the query count.
   float weight_sum = 0.0f;

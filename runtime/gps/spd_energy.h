@@ -33,6 +33,15 @@ struct SpdPose {
   static SpdPose FromLocal(const math::Vec3& root_translation, std::span<const math::Quat> local_rotations);
 };
 
+// FK of a pose into caller arrays (one entry per canonical joint): local and world rotations,
+// world positions. No allocation.
+void SpdPoseForwardKinematics(const SpdPose& pose, std::span<math::Quat> local, std::span<math::Quat> world,
+                              std::span<math::Vec3> positions);
+// World joint positions of a pose.
+std::array<math::Vec3, kCanonicalJointCount> SpdPoseJointPositions(const SpdPose& pose);
+// The pose as a one-frame clip on the canonical skeleton (for the glTF exporter).
+Clip SpdPoseClip(const SpdPose& pose);
+
 struct SpdWeights {
   std::array<float, kSpdGroupCount> group;  // ω per joint / limb-midpoint group
   float floor = 0.0f;                       // λ_f

@@ -59,12 +59,8 @@ float TriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
 }  // namespace
 
 std::vector<Vec3> JointPositions(const gps::SpdPose& pose) {
-  std::vector<math::Quat> local(kCanonicalJointCount), world(kCanonicalJointCount);
-  std::vector<Vec3> positions(kCanonicalJointCount);
-  for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(pose.rotations[j]);
-  ForwardKinematicsJob fk{&CanonicalSkeleton(), pose.root_translation, local, {}, world, positions};
-  fk.Run();
-  return positions;
+  const auto p = gps::SpdPoseJointPositions(pose);
+  return {p.begin(), p.end()};
 }
 
 std::vector<Vec3> SkeletonCheckPoints(std::span<const Vec3> p) {

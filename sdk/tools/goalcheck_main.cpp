@@ -216,7 +216,7 @@ int main(int argc, char** argv) {
     if (Arg(argc, argv, "--verbose")) {
       std::unique_ptr<WindingNumberTree> tree;
       WindingNumberTree::Build(seat.mesh, 2.0f, &tree);
-      const std::vector<Vec3> p = JointPositions(result.pose);
+      const auto p = gps::SpdPoseJointPositions(result.pose);
       std::printf("   inside:");
       for (int j = 0; j < kCanonicalJointCount; ++j) {
         if (tree->WindingNumber(p[j]) > 0.5) std::printf(" %s", CanonicalSkeleton().joint_names[j].c_str());
@@ -229,11 +229,7 @@ int main(int argc, char** argv) {
                    result.energy, result.iterations, ms);
     }
     if (out_dir) {
-      Clip still;
-      still.skeleton = CanonicalSkeleton();
-      still.AddFrame();
-      still.root_translations[0] = result.pose.root_translation;
-      for (int j = 0; j < kCanonicalJointCount; ++j) still.Rotation(0, j) = math::QuatFromRotationVector(result.pose.rotations[j]);
+      const Clip still = gps::SpdPoseClip(result.pose);
       GltfExportOptions gltf;
       gltf.scene_mesh = &seat.mesh;
       if (Status es = ExportGltfAnimation(still, gltf, (fs::path(out_dir) / (seat.name + ".glb")).string()); !es.ok()) return Fail(es);

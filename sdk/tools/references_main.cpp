@@ -62,7 +62,7 @@ int SettledSeatedFrame(const Clip& clip) {
   std::vector<float> speed(n, 0.0f);
   for (int f = 1; f < n; ++f) {
     for (int j = 0; j < kCanonicalJointCount; ++j) speed[f] += (frames[f][j] - frames[f - 1][j]).norm();
-    speed[f] *= clip.fps / kCanonicalJointCount;
+    speed[f] *= clip.fps / static_cast<float>(kCanonicalJointCount);
   }
   const int half = static_cast<int>(clip.fps / 2);
   int best = -1;
@@ -89,12 +89,8 @@ gps::SpdPose PoseOf(const Clip& clip, int frame, float yaw) {
 }
 
 std::vector<Vec3> Positions(const gps::SpdPose& pose) {
-  std::vector<Quat> local(kCanonicalJointCount), world(kCanonicalJointCount);
-  std::vector<Vec3> positions(kCanonicalJointCount);
-  for (int j = 0; j < kCanonicalJointCount; ++j) local[j] = math::QuatFromRotationVector(pose.rotations[j]);
-  ForwardKinematicsJob fk{&CanonicalSkeleton(), pose.root_translation, local, {}, world, positions};
-  fk.Run();
-  return positions;
+  const auto p = gps::SpdPoseJointPositions(pose);
+  return {p.begin(), p.end()};
 }
 
 // Yaw that turns the pelvis to face +Z (left hip on +X).
@@ -327,11 +323,7 @@ int main(int argc, char** argv) {
     for (const Pair& pair : pairs) {
       const fs::path base = fs::path(objects) / pair.reference.name;
       if (!WriteObj(pair.seat.shape, base.string() + ".obj", pair.how).ok()) return 1;
-      Clip still;  // the pose as a one-frame clip, the seat beside it
-      still.skeleton = CanonicalSkeleton();
-      still.AddFrame();
-      still.root_translations[0] = pair.reference.pose.root_translation;
-      for (int j = 0; j < kCanonicalJointCount; ++j) still.Rotation(0, j) = math::QuatFromRotationVector(pair.reference.pose.rotations[j]);
+      const Clip still = gps::SpdPoseClip(pair.reference.pose);  // the pose, the seat beside it
       const TriangleMesh mesh = pair.seat.shape.ToMesh();
       GltfExportOptions options;
       options.scene_mesh = &mesh;

@@ -9,4 +9,11 @@ target_link_libraries(roam_bench PRIVATE roam_runtime roam benchmark::benchmark 
 target_compile_definitions(roam_bench PRIVATE ROAM_SDK_DIR="${PROJECT_SOURCE_DIR}/sdk" ROAM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(roam_bench PRIVATE -Wall -Wextra)
 
+# With libtorch present, the same binary also times the libtorch-autograd goal-pose energy.
+if(TARGET roam_torch_gps)
+  find_package(Torch CONFIG REQUIRED)  # its imported targets are per directory
+  target_sources(roam_bench PRIVATE bench_goal_torch.cpp)
+  target_link_libraries(roam_bench PRIVATE roam_torch_gps)
+endif()
+
 add_test(NAME bench.ndf_smoke COMMAND roam_bench --benchmark_filter=BM_NdfDescriptorGradient/1/ --benchmark_min_time=0.001)

@@ -1,0 +1,33 @@
+#!/usr/bin/env python3
+"""Markdown table of roam-goalcheck CSVs (docs/gps-report.md): per seat, the figures of the
+seats as they come, the plausibility verdict, and the verdict under a random yaw + shift.
+Plausible = hips 3-25 cm above the surface below them, no skeleton point more than 2 cm
+inside the seat, lowest sole within 5 cm of the floor, and (seats with a backrest) facing
+within 45 degrees of away from it."""
+import csv
+import sys
+
+
+def plausible(r):
+    backless = r["category"] in ("stool", "bench")
+    return (0.03 <= float(r["hip_clearance_m"]) <= 0.25 and float(r["max_penetration_m"]) <= 0.02
+            and abs(float(r["lowest_foot_m"])) <= 0.05 and (backless or float(r["facing_cos"]) >= 0.7))
+
+
+plain = list(csv.DictReader(open(sys.argv[1])))
+moved = {r["seat"]: r for r in csv.DictReader(open(sys.argv[2]))}
+print("| seat | category | pair chosen | hip clearance (m) | points inside | deepest (m) | lowest sole (m) | facing cos | ms | plausible | moved: plausible |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
+for r in plain:
+    hip = r["hip_clearance_m"]
+    hip = "none below" if hip == "inf" else f"{float(hip):.3f}"
+    m = moved.get(r["seat"])
+    print(f"| {r['seat']} | {r['category']} | {r['reference']} | {hip} | {r['points_inside']} | {float(r['max_penetration_m']):.3f} | "
+          f"{float(r['lowest_foot_m']):.3f} | {float(r['facing_cos']):.2f} | {float(r['ms']):.0f} | {'yes' if plausible(r) else '**no**'} | "
+          f"{('yes' if plausible(m) else '**no**') if m else '-'} |")
+ok = sum(plausible(r) for r in plain)
+ok_moved = sum(plausible(r) for r in moved.values())
+times = sorted(float(r["ms"]) for r in plain)
+print()
+print(f"Plausible: **{ok} / {len(plain)}** as the seats come, **{ok_moved} / {len(moved)}** under a random yaw and shift. "
+      f"Time per goal pose (encode + solve, 2 threads): median {times[len(times) // 2]:.0f} ms, p90 {times[min(len(times) - 1, len(times) * 9 // 10)]:.0f} ms.")
