@@ -142,6 +142,7 @@ Status SpdEnergy::Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* t
   reference_ = reference;
   priors_ = priors;
   obstacle_ = obstacle;
+  near_obstacle_.assign(obstacle.size(), math::Vec3::Zero());
   footprint_centre_.setZero();
   footprint_radius_ = 0.0f;
   if (!obstacle.empty()) {
@@ -239,7 +240,17 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
   }
   terms->clearance = 0.0f;
   if (weights.clearance > 0.0f && !obstacle_.empty()) {
-    terms->clearance = BodyClearancePenalty(positions_, obstacle_, weights.body_scale, weights.clearance, position_gradients_);
+    // Only points inside the body's padded bounding box can touch a capsule: one pass over the
+    // cloud, then the capsule samples against the few points near the body.
+    math::Vec3 lo = positions_[0], hi = positions_[0];
+    for (const math::Vec3& p : positions_) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    const float pad = 0.1f * weights.body_scale;  // the largest radius
+    size_t near = 0;
+    for (const math::Vec3& p : obstacle_) {
+      if ((p.array() >= lo.array() - pad).all() && (p.array() <= hi.array() + pad).all()) near_obstacle_[near++] = p;
+    }
+    terms->clearance = BodyClearancePenalty(positions_, std::span<const math::Vec3>(near_obstacle_).first(near), weights.body_scale,
+                                            weights.clearance, position_gradients_);
   }
 
   // λ_r Σ_j ‖c_j − c_ref,j‖² on the root-less pose (its gradient has no root part).

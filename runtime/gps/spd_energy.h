@@ -106,6 +106,7 @@ class SpdEnergy {
   std::span<const float> reference_;
   const SpdPriors* priors_ = nullptr;
   std::span<const math::Vec3> obstacle_;
+  std::vector<math::Vec3> near_obstacle_;  // E_c's scratch: the obstacle points near the body
   math::Vec3 footprint_centre_ = math::Vec3::Zero();  // of the obstacle, horizontal
   float footprint_radius_ = 0.0f;                     // largest horizontal distance from it
   ndf::NdfQueryWorkspace workspace_;
