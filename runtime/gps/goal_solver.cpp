@@ -176,28 +176,36 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
     for (std::thread& t : pool) t.join();
   }
   GoalResult result;
-  int chosen = 0;
-  float best_energy = std::numeric_limits<float>::infinity();
+  std::vector<int> order(trial_count);
   for (int t = 0; t < trial_count; ++t) {
     ROAM_RETURN_IF_ERROR(statuses[t]);
     result.iterations += trials[t].iterations;
-    if (trials[t].stage_energy.back() < best_energy) best_energy = trials[t].stage_energy.back(), chosen = t;
+    order[t] = t;
   }
-  result.chosen_reference = chosen / starts;
-  result.chosen_start = chosen % starts;
-  result.start_yaw = yaw_of(chosen);
-  const PreparedReference& reference = *references[result.chosen_reference];
-
-  // The chosen trial finishes the root stage, then runs the remaining stages.
-  ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
-  SpdOptimizerOptions rest = floored.schedule;
-  rest.cancel = options.cancel;
-  rest.stages[0].iterations = root_iterations - first.stages[0].iterations;
-  SpdResult refined;
-  ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, trials[chosen].pose, rest, &refined));
-  result.iterations += refined.iterations;
-  result.stage_energy = refined.stage_energy;
-  result.pose = refined.pose;
+  // The best screened trials (ties: the lower index) finish the schedule; the lowest final
+  // energy wins.
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return trials[a].stage_energy.back() < trials[b].stage_energy.back(); });
+  const int finalists = std::clamp(options.finalists, 1, trial_count);
+  float best_energy = std::numeric_limits<float>::infinity();
+  for (int f = 0; f < finalists; ++f) {
+    const int t = order[f];
+    const PreparedReference& reference = *references[t / starts];
+    ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
+    SpdOptimizerOptions rest = floored.schedule;
+    rest.cancel = options.cancel;
+    rest.stages[0].iterations = root_iterations - first.stages[0].iterations;
+    SpdResult refined;
+    ROAM_RETURN_IF_ERROR(OptimizeSpdPose(*energy, trials[t].pose, rest, &refined));
+    result.iterations += refined.iterations;
+    if (refined.stage_energy.back() < best_energy) {
+      best_energy = refined.stage_energy.back();
+      result.chosen_reference = t / starts;
+      result.chosen_start = t % starts;
+      result.start_yaw = yaw_of(t);
+      result.stage_energy = refined.stage_energy;
+      result.pose = refined.pose;
+    }
+  }
   result.energy = result.stage_energy.back();
   *out = std::move(result);
   return Status::Ok();

@@ -44,6 +44,8 @@ struct GoalOptions {
   int yaw_starts = 4;  // evenly spaced about the principal axis; 1 = the principal axis only
   // Each start runs this many root-stage iterations; only the best start finishes the stage.
   int screen_iterations = 20;
+  // How many of the best screened trials run the whole schedule (the lowest final energy wins).
+  int finalists = 1;
   // Threads for the yaw-start screening (the caller's plus threads − 1 started per solve).
   // The result does not depend on it: every start is solved alone, ties go to the lower start.
   int threads = 1;

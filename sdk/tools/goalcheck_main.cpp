@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
   if (const char* k = Arg(argc, argv, "--yaw-starts")) options.yaw_starts = std::stoi(k);
   if (const char* k = Arg(argc, argv, "--screen")) options.screen_iterations = std::stoi(k);
   if (const char* k = Arg(argc, argv, "--threads")) options.threads = std::stoi(k);
+  if (const char* k = Arg(argc, argv, "--finalists")) options.finalists = std::stoi(k);
   if (const char* k = Arg(argc, argv, "--stages")) options.schedule.stages.resize(std::stoi(k));
   if (const char* k = Arg(argc, argv, "--rotation-rate")) options.schedule.rotation_rate = std::stof(k);
   if (const char* k = Arg(argc, argv, "--root-iterations")) options.schedule.stages[0].iterations = std::stoi(k);
