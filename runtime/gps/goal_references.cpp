@@ -3,6 +3,9 @@
 #include <array>
 #include <cmath>
 
+#include "bundle/bundle_io.h"
+#include "ndf/ndf_bundle.h"
+
 namespace roam::gps {
 namespace {
 
@@ -68,6 +71,17 @@ Status LoadGoalReferences(const bundle::ModelData& data, GoalReferenceSet* out) 
   }
   *out = std::move(set);  // bundle floats are verified finite by the reader
   return Status::Ok();
+}
+
+Status ReadGoalBundle(const std::string& path, ndf::NdfModel* model, GoalReferenceSet* references) {
+  bundle::ModelBundle file;
+  ROAM_RETURN_IF_ERROR(bundle::ReadBundleFile(path, &file));
+  const bundle::ModelData* ndf_data = nullptr;
+  const bundle::ModelData* refs_data = nullptr;
+  ROAM_RETURN_IF_ERROR(file.GetModelByKind("ndf", &ndf_data));
+  ROAM_RETURN_IF_ERROR(file.GetModelByKind(kGoalReferencesKind, &refs_data));
+  ROAM_RETURN_IF_ERROR(ndf::LoadNdfModel(*ndf_data, model));
+  return LoadGoalReferences(*refs_data, references);
 }
 
 bundle::ModelData GoalReferencesToModel(const GoalReferenceSet& set, std::string model_name) {

@@ -10,6 +10,7 @@
 #include "bundle/model_bundle.h"
 #include "gps/pose_priors.h"
 #include "gps/spd_energy.h"
+#include "ndf/ndf.h"
 
 namespace roam::gps {
 
@@ -36,6 +37,9 @@ inline constexpr int kMaxReferenceCloudPoints = 1000000;
 // for a missing key or tensor, a wrong shape, an unknown action, a non-finite pose or a cloud
 // with fewer than 64 points.
 Status LoadGoalReferences(const bundle::ModelData& data, GoalReferenceSet* out);
+// The shipped-bundle layout every offline user of goal poses reads (tools, tests, benches):
+// the file's "ndf" model and its "goal_references" model, both required.
+Status ReadGoalBundle(const std::string& path, ndf::NdfModel* model, GoalReferenceSet* references);
 // The inverse, for the offline builder (sdk/tools/references_main.cpp).
 bundle::ModelData GoalReferencesToModel(const GoalReferenceSet& set, std::string model_name);
 

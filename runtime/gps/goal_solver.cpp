@@ -159,10 +159,12 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
     return target_yaw - ref.principal_yaw + 2.0f * kPi * static_cast<float>(t % starts) / static_cast<float>(starts);
   };
   auto screen = [&](SpdEnergy* e, int first_trial, int step) {
+    int prepared_for = -1;  // Prepare allocates: once per pair, not per trial
     for (int t = first_trial; t < trial_count; t += step) {
-      const PreparedReference& ref = *references[t / starts];
-      statuses[t] = e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud);
-      if (statuses[t].ok()) statuses[t] = OptimizeSpdPose(*e, StartPose(ref, snap, yaw_of(t)), first, &trials[t]);
+      const int r = t / starts;
+      const PreparedReference& ref = *references[r];
+      statuses[t] = r == prepared_for ? Status::Ok() : e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud);
+      if (statuses[t].ok()) prepared_for = r, statuses[t] = OptimizeSpdPose(*e, StartPose(ref, snap, yaw_of(t)), first, &trials[t]);
     }
   };
   const int threads = std::clamp(options.threads, 1, trial_count);

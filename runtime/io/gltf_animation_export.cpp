@@ -164,16 +164,23 @@ void AddJointNodes(const Clip& clip, tinygltf::Model* model) {
   model->defaultScene = 0;
 }
 
+// A non-metallic PBR material; returns its index.
+int AddMaterial(tinygltf::Model* model, const char* name, std::vector<double> colour, double roughness, bool double_sided) {
+  tinygltf::Material material;
+  material.name = name;
+  material.pbrMetallicRoughness.baseColorFactor = std::move(colour);
+  material.pbrMetallicRoughness.metallicFactor = 0.0;
+  material.pbrMetallicRoughness.roughnessFactor = roughness;
+  material.doubleSided = double_sided;
+  model->materials.push_back(std::move(material));
+  return static_cast<int>(model->materials.size() - 1);
+}
+
 // One capsule node per bone (parent joint -> joint), in the parent's frame from its origin
 // to the joint's rest offset. Bones of (near) zero length get no capsule.
 void AddBody(const Skeleton& skeleton, const GltfExportOptions& options, GltfBuilder* builder) {
   tinygltf::Model& model = builder->model();
-  tinygltf::Material material;
-  material.name = "roam_body";
-  material.pbrMetallicRoughness.baseColorFactor = {0.80, 0.55, 0.35, 1.0};
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.7;
-  model.materials.push_back(material);
+  AddMaterial(&model, "roam_body", {0.80, 0.55, 0.35, 1.0}, 0.7, false);
 
   for (int j = 1; j < skeleton.JointCount(); ++j) {
     const int parent = skeleton.parents[j];
@@ -218,13 +225,8 @@ void AddBody(const Skeleton& skeleton, const GltfExportOptions& options, GltfBui
 // three vertices per triangle, so each carries its face normal.
 void AddSceneMesh(const TriangleMesh& mesh, GltfBuilder* builder) {
   tinygltf::Model& model = builder->model();
-  tinygltf::Material material;
-  material.name = "roam_object";
-  material.pbrMetallicRoughness.baseColorFactor = {0.62, 0.64, 0.68, 1.0};
-  material.pbrMetallicRoughness.metallicFactor = 0.0;
-  material.pbrMetallicRoughness.roughnessFactor = 0.9;
-  material.doubleSided = true;  // seat meshes are unions of parts, not closed shells
-  model.materials.push_back(material);
+  // Double-sided: seat meshes are unions of parts, not closed shells.
+  const int material = AddMaterial(&model, "roam_object", {0.62, 0.64, 0.68, 1.0}, 0.9, true);
   std::vector<float> positions, normals;
   std::vector<uint32_t> indices;
   for (int t = 0; t < mesh.TriangleCount(); ++t) {
@@ -243,7 +245,7 @@ void AddSceneMesh(const TriangleMesh& mesh, GltfBuilder* builder) {
   primitive.attributes["POSITION"] = builder->AddFloats(positions, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, true);
   primitive.attributes["NORMAL"] = builder->AddFloats(normals, TINYGLTF_TYPE_VEC3, 3, kArrayBuffer, false);
   primitive.indices = builder->AddIndices(indices);
-  primitive.material = static_cast<int>(model.materials.size() - 1);
+  primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = "object";

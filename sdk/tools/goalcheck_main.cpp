@@ -12,14 +12,12 @@
 #include <string>
 #include <vector>
 
-#include "bundle/bundle_io.h"
 #include "geometry/surface_sampling.h"
 #include "gps/goal_solver.h"
 #include "io/file_io.h"
 #include "io/gltf_animation_export.h"
 #include "io/gltf_mesh_import.h"
 #include "math/rotation.h"
-#include "ndf/ndf_bundle.h"
 #include "ndf/ndf_encoder.h"
 #include "seats/goal_metrics.h"
 #include "seats/seat_generator.h"
@@ -71,16 +69,9 @@ int main(int argc, char** argv) {
   const char* csv_path = Arg(argc, argv, "--csv");
   const uint64_t transform_seed = Arg(argc, argv, "--random-transform") ? std::stoull(Arg(argc, argv, "--random-transform")) : 0;
 
-  bundle::ModelBundle bundle;
-  if (Status s = bundle::ReadBundleFile(bundle_path, &bundle); !s.ok()) return Fail(s);
-  const bundle::ModelData* ndf_data = nullptr;
-  const bundle::ModelData* refs_data = nullptr;
-  if (Status s = bundle.GetModelByKind("ndf", &ndf_data); !s.ok()) return Fail(s);
-  if (Status s = bundle.GetModelByKind(gps::kGoalReferencesKind, &refs_data); !s.ok()) return Fail(s);
   ndf::NdfModel model;
   gps::GoalReferenceSet refs;
-  if (Status s = ndf::LoadNdfModel(*ndf_data, &model); !s.ok()) return Fail(s);
-  if (Status s = gps::LoadGoalReferences(*refs_data, &refs); !s.ok()) return Fail(s);
+  if (Status s = gps::ReadGoalBundle(bundle_path, &model, &refs); !s.ok()) return Fail(s);
   std::vector<gps::PreparedReference> prepared(refs.references.size());
   gps::SpdQueryOptions query_options;
   if (const char* n = Arg(argc, argv, "--samples")) query_options.samples_per_group = std::stoi(n);

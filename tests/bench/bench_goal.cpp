@@ -7,11 +7,7 @@
 #include <chrono>
 #include <string>
 
-#include "bundle/bundle_io.h"
-#include "geometry/surface_sampling.h"
-#include "gps/goal_solver.h"
-#include "io/gltf_mesh_import.h"
-#include "ndf/ndf_bundle.h"
+#include "bench_goal_setup.h"
 #include "ndf/ndf_encoder.h"
 #include "roam.h"
 
@@ -19,42 +15,14 @@ namespace {
 
 using namespace roam;
 
-const std::string kBundle = std::string(ROAM_SDK_DIR) + "/models/roam_default.roam";
-const std::string kChair = std::string(ROAM_TEST_DATA_DIR) + "/seats/chair_910000.obj";
+using bench::kBundle;
+using bench::kChair;
 
-struct GoalSetup {
-  ndf::NdfModel model;
-  gps::PreparedReference reference;
-  std::vector<math::Vec3> cloud;
-
-  GoalSetup() {
-    bundle::ModelBundle bundle;
-    const bundle::ModelData* ndf_data = nullptr;
-    const bundle::ModelData* refs_data = nullptr;
-    gps::GoalReferenceSet refs;
-    TriangleMesh mesh;
-    PointCloud points;
-    SurfaceSamplingOptions sampling;
-    sampling.count = 2000;
-    if (!bundle::ReadBundleFile(kBundle, &bundle).ok() || !bundle.GetModelByKind("ndf", &ndf_data).ok() ||
-        !bundle.GetModelByKind(gps::kGoalReferencesKind, &refs_data).ok() || !ndf::LoadNdfModel(*ndf_data, &model).ok() ||
-        !gps::LoadGoalReferences(*refs_data, &refs).ok() ||
-        !gps::PrepareReference(model, refs.references[0], refs.limits, {}, &reference).ok() || !ImportMeshFile(kChair, &mesh).ok() ||
-        !SampleSurface(mesh, sampling, &points).ok()) {
-      std::abort();
-    }
-    cloud = points.points;
-  }
-};
-
-const GoalSetup& Setup() {
-  static const GoalSetup setup;
-  return setup;
-}
+const bench::GoalSetup& Setup() { return bench::SharedGoalSetup(); }
 
 // Arg: threads for the yaw-start screening.
 void BM_GoalPose(benchmark::State& state) {
-  const GoalSetup& s = Setup();
+  const bench::GoalSetup& s = Setup();
   gps::GoalOptions options = gps::DefaultGoalOptions();
   options.threads = static_cast<int>(state.range(0));
   gps::SpdEnergy energy;
@@ -73,7 +41,7 @@ BENCHMARK(BM_GoalPose)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTi
 
 // One evaluation of the service's final-stage energy (every term) with its gradient.
 void BM_GoalEnergyIteration(benchmark::State& state) {
-  const GoalSetup& s = Setup();
+  const bench::GoalSetup& s = Setup();
   ndf::ObjectLatent latent;
   if (!ndf::EncodeCloud(s.model, s.cloud, &latent).ok()) std::abort();
   gps::SpdEnergy energy;

@@ -8,12 +8,9 @@
 
 #include <string>
 
+#include "bench_goal_setup.h"
 #include "bundle/bundle_io.h"
-#include "geometry/surface_sampling.h"
-#include "gps/goal_solver.h"
 #include "gps/spd_torch.h"
-#include "io/gltf_mesh_import.h"
-#include "ndf/ndf_bundle.h"
 #include "ndf/ndf_encoder.h"
 #include "ndf/ndf_load.h"
 
@@ -23,33 +20,23 @@ using namespace roam;
 
 constexpr int kSteps = 50;
 
+// The shared goal setup, plus the same weights as a libtorch net and the chair's latent.
 struct TorchSetup {
-  ndf::NdfModel model;
+  const bench::GoalSetup& goal = bench::SharedGoalSetup();
+  const ndf::NdfModel& model = goal.model;
+  const gps::PreparedReference& reference = goal.reference;
+  const std::vector<math::Vec3>& cloud = goal.cloud;
   train::NdfNet net{nullptr};
-  gps::PreparedReference reference;
   ndf::ObjectLatent latent;
-  std::vector<math::Vec3> cloud;
   gps::SpdWeights weights;  // the final stage's paper terms
 
   TorchSetup() {
-    const std::string bundle_path = std::string(ROAM_SDK_DIR) + "/models/roam_default.roam";
     bundle::ModelBundle bundle;
     const bundle::ModelData* ndf_data = nullptr;
-    const bundle::ModelData* refs_data = nullptr;
-    gps::GoalReferenceSet refs;
-    TriangleMesh mesh;
-    PointCloud points;
-    SurfaceSamplingOptions sampling;
-    sampling.count = 2000;
-    if (!bundle::ReadBundleFile(bundle_path, &bundle).ok() || !bundle.GetModelByKind("ndf", &ndf_data).ok() ||
-        !bundle.GetModelByKind(gps::kGoalReferencesKind, &refs_data).ok() || !ndf::LoadNdfModel(*ndf_data, &model).ok() ||
-        !train::LoadNdfNet(*ndf_data, &net).ok() || !gps::LoadGoalReferences(*refs_data, &refs).ok() ||
-        !gps::PrepareReference(model, refs.references[0], refs.limits, {}, &reference).ok() ||
-        !ImportMeshFile(std::string(ROAM_TEST_DATA_DIR) + "/seats/chair_910000.obj", &mesh).ok() ||
-        !SampleSurface(mesh, sampling, &points).ok() || !ndf::EncodeCloud(model, points.points, &latent).ok()) {
+    if (!bundle::ReadBundleFile(bench::kBundle, &bundle).ok() || !bundle.GetModelByKind("ndf", &ndf_data).ok() ||
+        !train::LoadNdfNet(*ndf_data, &net).ok() || !ndf::EncodeCloud(model, cloud, &latent).ok()) {
       std::abort();
     }
-    cloud = points.points;
     weights = gps::DefaultGoalOptions().schedule.stages.back().weights;
     weights.clearance = weights.foot_contact = weights.footprint = weights.support = 0.0f;
   }

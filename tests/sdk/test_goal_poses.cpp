@@ -8,10 +8,8 @@
 
 #include <cmath>
 
-#include "bundle/bundle_io.h"
 #include "geometry/surface_sampling.h"
 #include "gps/goal_solver.h"
-#include "ndf/ndf_bundle.h"
 #include "ndf/ndf_encoder.h"
 #include "seats/goal_metrics.h"
 #include "seats/seat_generator.h"
@@ -31,14 +29,8 @@ struct Shipped {
   bool Load() {
     const std::string path = test::ShippedBundleOrSkip();
     if (path.empty()) return false;
-    bundle::ModelBundle file;
-    REQUIRE(bundle::ReadBundleFile(path, &file).ok());
-    const bundle::ModelData* ndf_data = nullptr;
-    const bundle::ModelData* refs = nullptr;
-    REQUIRE(file.GetModelByKind("ndf", &ndf_data).ok());
-    REQUIRE(file.GetModelByKind(gps::kGoalReferencesKind, &refs).ok());
-    REQUIRE(ndf::LoadNdfModel(*ndf_data, &model).ok());
-    REQUIRE(gps::LoadGoalReferences(*refs, &references).ok());
+    const Status read = gps::ReadGoalBundle(path, &model, &references);
+    REQUIRE_MESSAGE(read.ok(), read.message);
     prepared.resize(references.references.size());
     for (size_t i = 0; i < prepared.size(); ++i) {
       REQUIRE(gps::PrepareReference(model, references.references[i], references.limits, {}, &prepared[i]).ok());

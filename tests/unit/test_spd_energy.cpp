@@ -42,6 +42,15 @@ gps::SpdPose Step(const gps::SpdPose& pose, const gps::SpdPose& direction, float
   return out;
 }
 
+// A direction in pose-parameter space: N(0, 0.1²) per translation and rotation-vector component.
+gps::SpdPose RandomDirection(std::mt19937& rng) {
+  std::normal_distribution<float> n(0.0f, 1.0f);
+  gps::SpdPose d;
+  d.root_translation = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+  for (auto& r : d.rotations) r = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
+  return d;
+}
+
 float Dot(const gps::SpdPose& a, const gps::SpdPose& b) {
   float d = a.root_translation.dot(b.root_translation);
   for (int j = 0; j < kCanonicalJointCount; ++j) d += a.rotations[j].dot(b.rotations[j]);
@@ -59,13 +68,7 @@ TEST_CASE("SPD energy: zero at the reference, positive away from it, gradient ma
   CHECK(at_reference.descriptor == doctest::Approx(0.0f).scale(1.0f).epsilon(1e-4));
 
   std::mt19937 rng(11);
-  std::normal_distribution<float> n(0.0f, 1.0f);
-  auto random_direction = [&] {
-    gps::SpdPose d;
-    d.root_translation = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
-    for (auto& r : d.rotations) r = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
-    return d;
-  };
+  auto random_direction = [&] { return RandomDirection(rng); };
   const gps::SpdPose pose = Step(s.reference_pose, random_direction(), 1.0f);  // ~6 cm and ~6° per joint away
   gps::SpdTerms terms;
   gps::SpdPose gradient;
@@ -109,13 +112,7 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
   weights.footprint = 20.0f;
 
   std::mt19937 rng(5);
-  std::normal_distribution<float> n(0.0f, 1.0f);
-  auto random_direction = [&] {
-    gps::SpdPose d;
-    d.root_translation = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
-    for (auto& r : d.rotations) r = Vec3(n(rng), n(rng), n(rng)) * 0.1f;
-    return d;
-  };
+  auto random_direction = [&] { return RandomDirection(rng); };
   for (const Vec3& shift : {Vec3(0.0f, -0.05f, 0.0f), Vec3(1.2f, 0.0f, 0.4f)}) {  // on the seat, then beside it
     gps::SpdPose pose = Step(s.reference_pose, random_direction(), 1.0f);
     pose.root_translation += shift;

@@ -1,24 +1,25 @@
 #include "ndf/ndf_load.h"
 
+#include "ndf/ndf_bundle.h"
+
 namespace roam::train {
 
 Status LoadNdfNet(const bundle::ModelData& data, NdfNet* out) {
+  // The runtime's loader is the one reader of the config keys (and checks them all).
+  ndf::NdfModel runtime_model;
+  ROAM_RETURN_IF_ERROR(ndf::LoadNdfModel(data, &runtime_model));
+  const ndf::NdfConfig& c = runtime_model.config;
   NdfSizes s;
-  int64_t pooled = 0, latent_norm = 0;
-  double slope = 0.2;
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("knn_k", &s.knn_k));
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("channels", &s.channels));
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("encoder_blocks", &s.encoder_blocks));
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("latent", &s.latent));
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("hidden", &s.hidden));
-  ROAM_RETURN_IF_ERROR(data.config.GetInt("decoder_blocks", &s.decoder_blocks));
-  ROAM_RETURN_IF_ERROR(data.config.GetFloat("leaky_slope", &slope));
-  ROAM_RETURN_IF_ERROR(data.config.GetIntOr("encode_points", int64_t{0}, &s.encode_points));
-  ROAM_RETURN_IF_ERROR(data.config.GetIntOr("pooled_normalisation", int64_t{0}, &pooled));
-  ROAM_RETURN_IF_ERROR(data.config.GetIntOr("latent_normalisation", int64_t{0}, &latent_norm));
-  s.leaky_slope = slope;
-  s.pooled_normalisation = pooled != 0;
-  s.latent_normalisation = latent_norm != 0;
+  s.knn_k = c.knn_k;
+  s.channels = c.channels;
+  s.encoder_blocks = c.encoder_blocks;
+  s.latent = c.latent;
+  s.hidden = c.hidden;
+  s.decoder_blocks = c.decoder_blocks;
+  s.leaky_slope = c.leaky_slope;
+  s.encode_points = c.encode_points;
+  s.pooled_normalisation = c.pooled_normalisation;
+  s.latent_normalisation = c.latent_normalisation;
   NdfNet net(s);
   torch::NoGradGuard no_grad;
   for (auto& [name, tensor] : net->NamedTensors()) {

@@ -6,7 +6,8 @@
 
 namespace roam::train {
 
-// ROAM_ERROR_PARSE for a missing size key or a tensor whose element count differs.
+// The errors of ndf::LoadNdfModel, and ROAM_ERROR_PARSE for a tensor the net has but the
+// bundle lacks or sizes differently.
 Status LoadNdfNet(const bundle::ModelData& data, NdfNet* out);
 
 }  // namespace roam::train
