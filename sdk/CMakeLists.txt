@@ -9,12 +9,20 @@ if(seat_sources)
   target_compile_options(roam_sdk_seats PRIVATE -Wall -Wextra -ffp-contract=off)
 endif()
 
+# The motion database builder (docs/motion-database.md): import, retarget, label, augment.
+file(GLOB motiondb_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/motiondb/*.cpp)
+add_library(roam_sdk_motiondb STATIC ${motiondb_sources})
+target_include_directories(roam_sdk_motiondb PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roam_sdk_motiondb PUBLIC roam_runtime)
+target_compile_options(roam_sdk_motiondb PRIVATE -Wall -Wextra)
+target_compile_definitions(roam_sdk_motiondb PUBLIC ROAM_MOTIONDB_ANNOTATIONS="${CMAKE_CURRENT_SOURCE_DIR}/motiondb/annotations")
+
 file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_main.cpp)
 foreach(source IN LISTS tool_sources)
   get_filename_component(name ${source} NAME_WE)
   string(REPLACE "_main" "" name ${name})
   add_executable(roam-${name} ${source})
-  target_link_libraries(roam-${name} PRIVATE roam_sdk_seats)
+  target_link_libraries(roam-${name} PRIVATE roam_sdk_seats roam_sdk_motiondb)
 endforeach()
 
 option(ROAM_BUILD_TRAINERS "Build the libtorch trainers (needs Debian libtorch-dev)" ON)

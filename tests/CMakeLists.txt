@@ -18,7 +18,7 @@ set(roam_test_paths
 # ROAM_UNIT_TESTS narrows the build to some files while developing (main.cpp always).
 set(ROAM_UNIT_TESTS "*" CACHE STRING "Glob of unit test files to build, without .cpp")
 file(GLOB unit_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${ROAM_UNIT_TESTS}.cpp)
-list(APPEND unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp)
+list(APPEND unit_sources ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/allocation_counter.cpp)
 list(REMOVE_DUPLICATES unit_sources)
 add_executable(roam_tests ${unit_sources})
 target_link_libraries(roam_tests PRIVATE roam_runtime doctest::doctest TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)
@@ -40,10 +40,22 @@ doctest_discover_tests(roam_abi_tests)
 file(GLOB sdk_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/*.cpp)
 if(sdk_test_sources AND TARGET roam_sdk_seats)
   add_executable(roam_sdk_tests ${sdk_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp)
-  target_link_libraries(roam_sdk_tests PRIVATE roam_sdk_seats doctest::doctest)
+  target_link_libraries(roam_sdk_tests PRIVATE roam_sdk_seats roam_sdk_motiondb doctest::doctest)
   target_include_directories(roam_sdk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   target_compile_definitions(roam_sdk_tests PRIVATE ${roam_test_paths})
   doctest_discover_tests(roam_sdk_tests)
+endif()
+
+# The l-NSM trainer: 50 steps of a tiny network on the bundled walk clip (no shared data
+# needed) must lower the training loss, and the Eigen runtime must match libtorch.
+if(TARGET roam-train-lnsm)
+  add_test(NAME trainer.lnsm_smoke
+           COMMAND roam-train-lnsm --data ${PROJECT_SOURCE_DIR}/sdk/data/motion --validation-clips none --steps 50 --batch 64
+                   --encoder 32 --gating 16 --experts 2 --expert 32 --eval-every 25 --expect-improvement
+                   --bundle ${CMAKE_CURRENT_BINARY_DIR}/output/lnsm_smoke.roam)
+  set_tests_properties(trainer.lnsm_smoke PROPERTIES
+                       PASS_REGULAR_EXPRESSION "training loss \\(dropout off.*Eigen runtime vs libtorch.*wrote .*lnsm_smoke.roam"
+                       TIMEOUT 300)
 endif()
 
 # The NDF trainer runs end to end on a tiny budget and writes a bundle (libtorch only here).

@@ -24,3 +24,8 @@ target_link_libraries(roam-train-ndf PRIVATE roam_torch_ndf roam_sdk_seats)
 # The goal-pose energy with libtorch autograd: the reference of tests/bench/bench_goal_torch.cpp.
 add_library(roam_torch_gps STATIC ${CMAKE_CURRENT_SOURCE_DIR}/gps/spd_torch.cpp)
 target_link_libraries(roam_torch_gps PUBLIC roam_torch_ndf)
+
+# The l-NSM motion network trainer over the motion database (sdk/motiondb).
+file(GLOB lnsm_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lnsm/*.cpp)
+add_executable(roam-train-lnsm ${lnsm_sources})
+target_link_libraries(roam-train-lnsm PRIVATE roam_trainer_common roam_sdk_motiondb)

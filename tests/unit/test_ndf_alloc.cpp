@@ -1,99 +1,24 @@
-// "0 allocations per call" for the NDF jobs once their workspaces are prepared and warm.
-//
-// Eigen's products malloc their packing buffers themselves when those exceed 128 KiB, past
-// any operator new, so counting operator new alone would miss exactly the allocation that
-// matters here. On glibc this file therefore interposes malloc and friends for the whole
-// test binary: each forwards to glibc's own entry point (__libc_malloc, …) and counts only on
-// a thread whose flag is set, so other tests see the normal allocator. operator new reaches
-// malloc/aligned_alloc and is counted through them. Sanitizer builds bring their own malloc:
-// there the test only checks that the jobs succeed.
+// "0 allocations per call" for the NDF jobs once their workspaces are prepared and warm
+// (allocation_counter.h says how allocations are counted).
 #include <doctest/doctest.h>
 
-#include <cerrno>
-#include <cstdlib>
-
+#include "allocation_counter.h"
 #include "gps/spd_energy.h"
 #include "test_ndf_support.h"
 
-#if defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || __has_feature(memory_sanitizer)
-#define ROAM_TEST_SANITIZER 1
-#endif
-#endif
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define ROAM_TEST_SANITIZER 1
-#endif
-#if defined(__GLIBC__) && !defined(ROAM_TEST_SANITIZER)
-#define ROAM_TEST_COUNT_MALLOC 1
-#endif
-
-namespace {
-thread_local bool g_counting = false;  // initial-exec TLS of the executable: reading it never allocates
-thread_local long g_allocations = 0;
-inline void CountAllocation() {
-  if (g_counting) ++g_allocations;
-}
-}  // namespace
-
 #if ROAM_TEST_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(size_t size);
-void* __libc_calloc(size_t count, size_t size);
-void* __libc_realloc(void* pointer, size_t size);
-void* __libc_memalign(size_t alignment, size_t size);
-
-void* malloc(size_t size) noexcept {
-  CountAllocation();
-  return __libc_malloc(size);
+TEST_CASE("ndf alloc: the counter sees operator new and Eigen's own malloc") {
+  CHECK(roam::test::CountAllocations([] { std::vector<int> v(100); }) > 0);
+  Eigen::MatrixXf a = Eigen::MatrixXf::Ones(400, 400), b = a, c(400, 400);
+  // One product this large makes Eigen allocate its packing buffers (> 128 KiB).
+  CHECK(roam::test::CountAllocations([&] { c.noalias() = a * b; }) > 0);
 }
-void* calloc(size_t count, size_t size) noexcept {
-  CountAllocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, size_t size) noexcept {
-  CountAllocation();
-  return __libc_realloc(pointer, size);
-}
-void* memalign(size_t alignment, size_t size) noexcept {
-  CountAllocation();
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(size_t alignment, size_t size) noexcept {
-  CountAllocation();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** out, size_t alignment, size_t size) noexcept {
-  CountAllocation();
-  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
-  void* pointer = __libc_memalign(alignment, size);
-  if (pointer == nullptr) return ENOMEM;
-  *out = pointer;
-  return 0;
-}
-}  // extern "C"
 #endif
 
 namespace roam {
 namespace {
 
-// Allocations made by `body` on this thread.
-template <class Body>
-long CountAllocations(Body&& body) {
-  g_allocations = 0;
-  g_counting = true;
-  body();
-  g_counting = false;
-  return g_allocations;
-}
-
-#if ROAM_TEST_COUNT_MALLOC
-TEST_CASE("ndf alloc: the counter sees operator new and Eigen's own malloc") {
-  CHECK(CountAllocations([] { std::vector<int> v(100); }) > 0);
-  Eigen::MatrixXf a = Eigen::MatrixXf::Ones(400, 400), b = a, c(400, 400);
-  // One product this large makes Eigen allocate its packing buffers (> 128 KiB).
-  CHECK(CountAllocations([&] { c.noalias() = a * b; }) > 0);
-}
-#endif
+using test::CountAllocations;
 
 // With the default sizes Eigen's own blocking happens to stay under its stack limit on this
 // machine (nc = 256 for depth 128: exactly 128 KiB); the paper's 256-wide decoder would not

@@ -1,19 +1,10 @@
 #include "ndf/ndf_export.h"
 
+#include "common/tensor_data.h"
 #include "ndf/ndf_encoder.h"
 
 namespace roam::train {
 namespace {
-
-bundle::TensorData ToTensorData(const std::string& name, const torch::Tensor& t) {
-  const torch::Tensor c = t.detach().to(torch::kFloat32).contiguous().cpu();
-  bundle::TensorData out;
-  out.name = name;
-  for (int64_t d : c.sizes()) out.shape.push_back(static_cast<int32_t>(d));
-  if (c.dim() == 0) out.shape.push_back(1);
-  out.data.assign(c.data_ptr<float>(), c.data_ptr<float>() + c.numel());
-  return out;
-}
 
 torch::Tensor PointsTensor(const std::vector<math::Vec3>& points) {
   torch::Tensor t = torch::empty({static_cast<int64_t>(points.size()), 3});

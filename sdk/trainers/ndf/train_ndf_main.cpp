@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "bundle/bundle_io.h"
+#include "common/checkpoint.h"
 #include "common/progress.h"
 #include "io/gltf_mesh_import.h"
 #include "ndf/ndf_data.h"
@@ -171,30 +172,6 @@ Status RealSeatSet(const Options& o, std::vector<sdk::OccupancyExample>* out) {
     out->push_back(std::move(e));
   }
   return Status::Ok();
-}
-
-void SaveCheckpoint(const std::string& path, NdfNet& net, torch::optim::Adam& adam, int64_t step) {
-  torch::serialize::OutputArchive archive;
-  net->save(archive);
-  torch::serialize::OutputArchive optimizer;
-  adam.save(optimizer);
-  archive.write("optimizer", optimizer);
-  archive.write("step", torch::tensor(step));
-  const std::string temp = path + ".tmp";  // never leave a half-written checkpoint behind
-  archive.save_to(temp);
-  std::filesystem::rename(temp, path);
-}
-
-int64_t LoadCheckpoint(const std::string& path, NdfNet& net, torch::optim::Adam& adam) {
-  torch::serialize::InputArchive archive;
-  archive.load_from(path);
-  net->load(archive);
-  torch::serialize::InputArchive optimizer;
-  archive.read("optimizer", optimizer);
-  adam.load(optimizer);
-  torch::Tensor step;
-  archive.read("step", step);
-  return step.item<int64_t>();
 }
 
 double LearningRate(const Options& o, int64_t step) {
