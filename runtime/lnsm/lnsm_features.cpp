@@ -35,6 +35,19 @@ void PutKey(const RootFrame& frame, const TrajectoryKey& key, float* out) {
   for (int a = 0; a < kActionCount; ++a) out[4 + a] = key.actions[a];
 }
 
+bool HasAllJoints(const PoseView& pose) {
+  const size_t n = static_cast<size_t>(kJoints);
+  return pose.positions.size() == n && pose.rotations.size() == n && pose.velocities.size() == n;
+}
+
+// One joint's 12 features (position, forward, up, velocity) in `frame`.
+void PutJoint(const RootFrame& frame, const PoseView& pose, int j, float* out) {
+  Put3(frame.ToLocal(pose.positions[j]), out);
+  Put3(frame.ToLocalDirection(pose.rotations[j] * Vec3::UnitZ()), out + 3);
+  Put3(frame.ToLocalDirection(pose.rotations[j] * Vec3::UnitY()), out + 6);
+  Put3(frame.ToLocalDirection(pose.velocities[j]), out + 9);
+}
+
 RootFrame KeyFrame(const TrajectoryKey& key) {
   RootFrame frame;
   frame.position = Vec3(key.position.x(), 0.0f, key.position.z());
@@ -73,17 +86,10 @@ RootFrame RootFrameFromPose(std::span<const Vec3> p) {
 
 bool WriteFrameInput(const RootFrame& root, const PoseView& pose, std::span<const TrajectoryKey> keys,
                      std::span<float> out) {
-  if (out.size() != static_cast<size_t>(kFrameInputSize) || keys.size() != static_cast<size_t>(kKeys) ||
-      pose.positions.size() != static_cast<size_t>(kJoints) || pose.rotations.size() != static_cast<size_t>(kJoints) ||
-      pose.velocities.size() != static_cast<size_t>(kJoints))
+  if (out.size() != static_cast<size_t>(kFrameInputSize) || keys.size() != static_cast<size_t>(kKeys) || !HasAllJoints(pose))
     return false;
   float* o = out.data();
-  for (int j = 0; j < kJoints; ++j, o += kJointFeatures) {
-    Put3(root.ToLocal(pose.positions[j]), o);
-    Put3(root.ToLocalDirection(pose.rotations[j] * Vec3::UnitZ()), o + 3);
-    Put3(root.ToLocalDirection(pose.rotations[j] * Vec3::UnitY()), o + 6);
-    Put3(root.ToLocalDirection(pose.velocities[j]), o + 9);
-  }
+  for (int j = 0; j < kJoints; ++j, o += kJointFeatures) PutJoint(root, pose, j, o);
   for (int k = 0; k < kKeys; ++k, o += kKeyFeatures) PutKey(root, keys[k], o);
   return true;
 }
@@ -128,10 +134,7 @@ bool WriteGatingInput(float phase, std::span<const TrajectoryKey> keys, std::spa
 
 bool WriteOutput(const OutputTarget& t, std::span<float> out) {
   if (out.size() != static_cast<size_t>(kOutputSize) || t.next_keys.size() != static_cast<size_t>(kKeys) ||
-      t.next_pose.positions.size() != static_cast<size_t>(kJoints) || t.pose.positions.size() != static_cast<size_t>(kJoints) ||
-      t.pose.rotations.size() != static_cast<size_t>(kJoints) || t.pose.velocities.size() != static_cast<size_t>(kJoints) ||
-      t.next_pose.rotations.size() != static_cast<size_t>(kJoints) ||
-      t.next_pose.velocities.size() != static_cast<size_t>(kJoints))
+      !HasAllJoints(t.pose) || !HasAllJoints(t.next_pose))
     return false;
   float* o = out.data();
   const Vec3 delta = t.root.ToLocal(t.next_root.position);
@@ -140,15 +143,9 @@ bool WriteOutput(const OutputTarget& t, std::span<float> out) {
   o[kOutRootDelta + 2] = WrapAngle(t.next_root.yaw - t.root.yaw);
   for (int j = 0; j < kJoints; ++j) {
     float* q = o + kOutPose + j * kJointFeatures;
-    Put3(t.next_root.ToLocal(t.next_pose.positions[j]), q);
-    Put3(t.next_root.ToLocalDirection(t.next_pose.rotations[j] * Vec3::UnitZ()), q + 3);
-    Put3(t.next_root.ToLocalDirection(t.next_pose.rotations[j] * Vec3::UnitY()), q + 6);
-    Put3(t.next_root.ToLocalDirection(t.next_pose.velocities[j]), q + 9);
     float now[kJointFeatures];
-    Put3(t.root.ToLocal(t.pose.positions[j]), now);
-    Put3(t.root.ToLocalDirection(t.pose.rotations[j] * Vec3::UnitZ()), now + 3);
-    Put3(t.root.ToLocalDirection(t.pose.rotations[j] * Vec3::UnitY()), now + 6);
-    Put3(t.root.ToLocalDirection(t.pose.velocities[j]), now + 9);
+    PutJoint(t.next_root, t.next_pose, j, q);
+    PutJoint(t.root, t.pose, j, now);  // the residual's base: this frame's input block
     for (int k = 0; k < kJointFeatures; ++k) q[k] -= now[k];
   }
   const bool goal = t.goal.Active();

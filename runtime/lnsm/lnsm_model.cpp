@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "bundle/bundle_io.h"
 #include "lnsm/lnsm_features.h"
 
 namespace roam::lnsm {
@@ -121,6 +122,14 @@ Status LoadLnsmModel(const bundle::ModelData& data, LnsmModel* out) {
   }
   *out = std::move(m);
   return Status::Ok();
+}
+
+Status LoadLnsmModelFile(const std::string& bundle_path, LnsmModel* out) {
+  bundle::ModelBundle bundle;
+  ROAM_RETURN_IF_ERROR(bundle::ReadBundleFile(bundle_path, &bundle));
+  const bundle::ModelData* data = nullptr;
+  ROAM_RETURN_IF_ERROR(bundle.GetModelByKind("lnsm", &data));
+  return LoadLnsmModel(*data, out);
 }
 
 }  // namespace roam::lnsm

@@ -52,6 +52,10 @@ struct LnsmModel {
 // tensor otherwise. Parity tensors are optional.
 Status LoadLnsmModel(const bundle::ModelData& data, LnsmModel* out);
 
+// ReadBundleFile, the bundle's first model of kind "lnsm" (ROAM_ERROR_UNSUPPORTED naming what
+// the bundle holds when there is none), then LoadLnsmModel.
+Status LoadLnsmModelFile(const std::string& bundle_path, LnsmModel* out);
+
 // The tensor names and shapes a model of `config` has (for the exporter and docs).
 struct TensorSpec {
   std::string name;

@@ -95,6 +95,15 @@ int MotionDatabase::TotalFrames() const {
   return total;
 }
 
+Status LoadAnnotatedClip(const MotionSource& source, const std::string& annotation_dir, Clip* clip,
+                         ClipAnnotation* annotation) {
+  ROAM_RETURN_IF_ERROR(LoadCanonicalClip(source, clip));
+  const std::string path = (std::filesystem::path(annotation_dir) / source.dataset / (source.name + ".txt")).string();
+  ROAM_RETURN_IF_ERROR(LoadClipAnnotation(path, clip->FrameCount(), annotation));
+  CropToAnnotation(clip, annotation);
+  return Status::Ok();
+}
+
 Status BuildMotionDatabase(const MotionDatabaseOptions& o, MotionDatabase* out, const MotionProgress& progress) {
   std::vector<MotionSource> sources;
   ROAM_RETURN_IF_ERROR(ListMotionSources(o.data_dir, &sources));
@@ -112,12 +121,8 @@ Status BuildMotionDatabase(const MotionDatabaseOptions& o, MotionDatabase* out, 
     const MotionSource& source = sources[i];
     if (progress) progress(static_cast<int>(i), static_cast<int>(sources.size()), source.name);
     Clip clip;
-    ROAM_RETURN_IF_ERROR(LoadCanonicalClip(source, &clip));
     ClipAnnotation annotation;
-    const std::string annotation_path =
-        (std::filesystem::path(o.annotation_dir) / source.dataset / (source.name + ".txt")).string();
-    ROAM_RETURN_IF_ERROR(LoadClipAnnotation(annotation_path, clip.FrameCount(), &annotation));
-    CropToAnnotation(&clip, &annotation);
+    ROAM_RETURN_IF_ERROR(LoadAnnotatedClip(source, o.annotation_dir, &clip, &annotation));
     bool validation = std::find(o.validation_clips.begin(), o.validation_clips.end(), source.name) != o.validation_clips.end();
     if (source.dataset == "bandai") validation = validation || (o.validation_every > 0 && bandai_index++ % o.validation_every == o.validation_every - 1);
     std::vector<Variant> variants;

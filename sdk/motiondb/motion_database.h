@@ -7,8 +7,10 @@
 #include <vector>
 
 #include "common/status.h"
+#include "motiondb/clip_annotation.h"
 #include "motiondb/labelled_clip.h"
 #include "motiondb/motion_labels.h"
+#include "motiondb/motion_sources.h"
 
 namespace roam::sdk {
 
@@ -39,6 +41,12 @@ struct MotionDatabase {
   int source_clips = 0;
   int TotalFrames() const;
 };
+
+// One source clip on the canonical skeleton with its annotation
+// (`annotation_dir`/<dataset>/<name>.txt, empty when absent), cropped to the annotation's keep
+// range: what the builder, `roam-motiondb --profile` and the tests start from.
+Status LoadAnnotatedClip(const MotionSource& source, const std::string& annotation_dir, Clip* clip,
+                         ClipAnnotation* annotation);
 
 using MotionProgress = std::function<void(int done, int total, const std::string& clip)>;
 

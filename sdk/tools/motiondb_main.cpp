@@ -36,10 +36,8 @@ int Profile(const MotionDatabaseOptions& o, const std::string& name, int every) 
     if (source.name != name) continue;
     LabelledClip c;
     c.name = name;
-    s = LoadCanonicalClip(source, &c.clip);
     ClipAnnotation a;
-    if (s.ok()) s = LoadClipAnnotation(o.annotation_dir + "/" + source.dataset + "/" + name + ".txt", c.clip.FrameCount(), &a);
-    if (s.ok()) CropToAnnotation(&c.clip, &a);
+    s = LoadAnnotatedClip(source, o.annotation_dir, &c.clip, &a);
     if (s.ok()) s = LabelClip(a, o.labels, &c);
     if (!s.ok()) return std::fprintf(stderr, "roam-motiondb: %s\n", s.message.c_str()), 1;
     std::printf("# %s: %d frames at %.0f fps\n# frame  hips_y  speed  sole_l  sole_r  contact  phase  idle walk sit lie\n", name.c_str(),

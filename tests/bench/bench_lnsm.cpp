@@ -4,7 +4,6 @@
 
 #include <cstdio>
 
-#include "bundle/bundle_io.h"
 #include "lnsm/lnsm_features.h"
 #include "lnsm/lnsm_network.h"
 
@@ -13,16 +12,9 @@ namespace {
 using namespace roam;
 
 const lnsm::LnsmModel* ShippedModel() {
-  static const lnsm::LnsmModel* model = [] {
-    static lnsm::LnsmModel m;
-    bundle::ModelBundle b;
-    const bundle::ModelData* data = nullptr;
-    if (!bundle::ReadBundleFile(std::string(ROAM_SDK_DIR) + "/models/roam_default.roam", &b).ok() ||
-        (data = b.FindModelByKind("lnsm")) == nullptr || !lnsm::LoadLnsmModel(*data, &m).ok())
-      return static_cast<lnsm::LnsmModel*>(nullptr);
-    return &m;
-  }();
-  return model;
+  static lnsm::LnsmModel model;
+  static const bool loaded = lnsm::LoadLnsmModelFile(std::string(ROAM_SDK_DIR) + "/models/roam_default.roam", &model).ok();
+  return loaded ? &model : nullptr;
 }
 
 void BM_LnsmStep(benchmark::State& state) {

@@ -5,12 +5,10 @@
 // change fails.
 #include <doctest/doctest.h>
 
-#include "bundle/bundle_io.h"
 #include "lnsm/lnsm_network.h"
-#include "motiondb/clip_annotation.h"
 #include "motiondb/clip_features.h"
 #include "motiondb/motion_labels.h"
-#include "motiondb/motion_sources.h"
+#include "motiondb/motion_database.h"
 #include "test_paths.h"
 
 namespace {
@@ -77,12 +75,8 @@ OpenLoop Evaluate(const lnsm::LnsmModel& model, const LabelledClip& c) {
 
 const lnsm::LnsmModel& Shipped() {
   static const lnsm::LnsmModel model = [] {
-    bundle::ModelBundle b;
-    REQUIRE(bundle::ReadBundleFile(test::SdkPath("models/roam_default.roam"), &b).ok());
-    const bundle::ModelData* data = b.FindModelByKind("lnsm");
-    REQUIRE_MESSAGE(data != nullptr, "the shipped bundle has no lnsm model");
     lnsm::LnsmModel m;
-    const Status s = lnsm::LoadLnsmModel(*data, &m);
+    const Status s = lnsm::LoadLnsmModelFile(test::SdkPath("models/roam_default.roam"), &m);
     REQUIRE_MESSAGE(s.ok(), s.message);
     return m;
   }();
@@ -92,12 +86,9 @@ const lnsm::LnsmModel& Shipped() {
 LabelledClip Load(const MotionSource& source) {
   LabelledClip c;
   c.name = source.name;
-  REQUIRE(LoadCanonicalClip(source, &c.clip).ok());
   ClipAnnotation a;
-  const Status s = LoadClipAnnotation(std::string(ROAM_MOTIONDB_ANNOTATIONS) + "/" + source.dataset + "/" + source.name + ".txt",
-                                      c.clip.FrameCount(), &a);
+  const Status s = LoadAnnotatedClip(source, ROAM_MOTIONDB_ANNOTATIONS, &c.clip, &a);
   REQUIRE_MESSAGE(s.ok(), s.message);
-  CropToAnnotation(&c.clip, &a);
   REQUIRE(LabelClip(a, LabelOptions{}, &c).ok());
   return c;
 }

@@ -123,11 +123,9 @@ TEST_CASE("a CMU sit clip gets a Sit range and its goal is the seated frame") {
   ROAM_REQUIRE_SHARED(path, "mocap/cmu/113_15.bvh");
   MotionSource source{"cmu", "113_15", path, {}};
   LabelledClip c;
-  REQUIRE(LoadCanonicalClip(source, &c.clip).ok());
   ClipAnnotation a;
-  Status s = LoadClipAnnotation(std::string(ROAM_MOTIONDB_ANNOTATIONS) + "/cmu/113_15.txt", c.clip.FrameCount(), &a);
+  Status s = LoadAnnotatedClip(source, ROAM_MOTIONDB_ANNOTATIONS, &c.clip, &a);
   REQUIRE_MESSAGE(s.ok(), s.message);
-  CropToAnnotation(&c.clip, &a);
   REQUIRE(LabelClip(a, LabelOptions{}, &c).ok());
   REQUIRE(c.goal_frame >= 0);
   CHECK(c.goal_action == lnsm::kSit);

@@ -120,14 +120,21 @@ Evaluation Evaluate(LnsmNet& net, const LnsmSamples& s, const LnsmNormalisation&
   return e;
 }
 
-void AddParity(LnsmNet& net, const LnsmSamples& raw, const LnsmNormalisation& norm, int count, bundle::ModelData* model) {
+// `count` evenly spaced raw input rows (frame | goal | gating) of a set, taken before it is
+// normalised: the parity rows the runtime is checked against.
+torch::Tensor ParityInputs(const LnsmSamples& raw, int count) {
+  const torch::Tensor index = torch::linspace(0, raw.Count() - 1, count).to(torch::kLong);
+  return torch::cat({raw.frame.index_select(0, index), raw.goal.index_select(0, index), raw.gating.index_select(0, index)}, 1);
+}
+
+// Stores the parity rows and what libtorch computes for them (denormalised).
+void AddParity(LnsmNet& net, const torch::Tensor& inputs, const LnsmNormalisation& norm, bundle::ModelData* model) {
   torch::NoGradGuard no_grad;
   net->eval();
-  const torch::Tensor index = torch::linspace(0, raw.Count() - 1, count).to(torch::kLong);
-  const torch::Tensor f = raw.frame.index_select(0, index), g = raw.goal.index_select(0, index), t = raw.gating.index_select(0, index);
-  const torch::Tensor y = net->forward((f - norm.frame_mean) / norm.frame_std, (g - norm.goal_mean) / norm.goal_std,
-                                       (t - norm.gating_mean) / norm.gating_std) * norm.output_std + norm.output_mean;
-  model->tensors.push_back(ToTensorData("parity.inputs", torch::cat({f, g, t}, 1)));
+  const auto parts = inputs.split_with_sizes({lnsm::kFrameInputSize, lnsm::kGoalInputSize, lnsm::kGatingInputSize}, 1);
+  const torch::Tensor y = net->forward((parts[0] - norm.frame_mean) / norm.frame_std, (parts[1] - norm.goal_mean) / norm.goal_std,
+                                       (parts[2] - norm.gating_mean) / norm.gating_std) * norm.output_std + norm.output_mean;
+  model->tensors.push_back(ToTensorData("parity.inputs", inputs));
   model->tensors.push_back(ToTensorData("parity.outputs", y));
 }
 
@@ -184,9 +191,7 @@ int Run(const Options& o) {
     validation = BuildSamples(db, false, 1.0f);
   }
   const LnsmNormalisation norm = ComputeNormalisation(train);
-  LnsmSamples validation_raw = validation;
-  validation_raw.frame = validation.frame.clone(), validation_raw.goal = validation.goal.clone();
-  validation_raw.gating = validation.gating.clone(), validation_raw.output = validation.output.clone();
+  const torch::Tensor parity_inputs = ParityInputs(validation, 8);  // index_select copies: raw rows
   Normalise(norm, &train);
   Normalise(norm, &validation);
   std::printf("samples: %lld training, %lld validation (split by clip)\n", static_cast<long long>(train.Count()),
@@ -252,7 +257,7 @@ int Run(const Options& o) {
     return std::fprintf(stderr, "roam-train-lnsm: the training loss did not go down\n"), 3;
 
   bundle::ModelData model = LnsmModelData(net, norm, o.name);
-  AddParity(net, validation_raw, norm, 8, &model);
+  AddParity(net, parity_inputs, norm, &model);
   const double parity = EigenParity(model);
   std::printf("Eigen runtime vs libtorch on the stored parity vectors: max |difference| %.2e\n", parity);
   if (!(parity <= 1e-4)) return std::fprintf(stderr, "roam-train-lnsm: Eigen and libtorch disagree\n"), 1;
