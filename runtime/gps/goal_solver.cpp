@@ -11,8 +11,6 @@
 namespace roam::gps {
 namespace {
 
-constexpr float kSnapColumnRadius = 0.10f;  // metres
-constexpr float kSnapLayer = 0.02f;         // height bins of the column histogram
 constexpr float kPi = 3.14159265358979f;
 
 // The reference pose turned by `yaw` about +Y, its hips put at snap + R·hip_offset.
@@ -25,54 +23,6 @@ SpdPose StartPose(const PreparedReference& reference, const math::Vec3& snap, fl
 }
 
 }  // namespace
-
-math::Vec3 SeatSnapPoint(std::span<const math::Vec3> cloud) {
-  if (cloud.empty()) return math::Vec3::Zero();
-  math::Vec3 centre = math::Vec3::Zero();
-  for (const math::Vec3& p : cloud) centre += p;
-  centre /= static_cast<float>(cloud.size());
-  // The column around the centroid; widen it until it holds a few points.
-  std::vector<float> heights;
-  for (float radius = kSnapColumnRadius; heights.size() < 8 && radius < 100.0f; radius *= 2.0f) {
-    heights.clear();
-    for (const math::Vec3& p : cloud) {
-      if (std::hypot(p.x() - centre.x(), p.z() - centre.z()) <= radius) heights.push_back(p.y());
-    }
-  }
-  if (heights.empty()) return centre;
-  const float low = *std::min_element(heights.begin(), heights.end());
-  const float high = *std::max_element(heights.begin(), heights.end());
-  const int bins = std::max(1, static_cast<int>(std::ceil((high - low) / kSnapLayer)) + 1);
-  std::vector<int> count(bins, 0);
-  for (float h : heights) ++count[std::min(bins - 1, static_cast<int>((h - low) / kSnapLayer))];
-  const int most = *std::max_element(count.begin(), count.end());
-  // A seat's top is a dense horizontal layer; a backrest spreads over many bins thinly.
-  int top = bins - 1;
-  while (top > 0 && 2 * count[top] < most) --top;
-  float sum = 0.0f;
-  int n = 0;
-  for (float h : heights) {
-    if (std::min(bins - 1, static_cast<int>((h - low) / kSnapLayer)) == top) sum += h, ++n;
-  }
-  return math::Vec3(centre.x(), sum / static_cast<float>(std::max(n, 1)), centre.z());
-}
-
-float PrincipalYaw(std::span<const math::Vec3> cloud) {
-  double mx = 0, mz = 0;
-  for (const math::Vec3& p : cloud) mx += p.x(), mz += p.z();
-  const double n = static_cast<double>(std::max<size_t>(cloud.size(), 1));
-  mx /= n, mz /= n;
-  double cxx = 0, czz = 0, cxz = 0;
-  for (const math::Vec3& p : cloud) {
-    const double dx = p.x() - mx, dz = p.z() - mz;
-    cxx += dx * dx, czz += dz * dz, cxz += dx * dz;
-  }
-  // Major axis direction (cos a, sin a) in (x, z); a yaw φ about +Y takes +x to (cos φ, −sin φ).
-  const double a = 0.5 * std::atan2(2.0 * cxz, cxx - czz);
-  double yaw = std::fmod(-a, static_cast<double>(kPi));
-  if (yaw < 0) yaw += kPi;
-  return static_cast<float>(yaw);
-}
 
 Status PrepareReference(const ndf::NdfModel& model, const GoalReference& reference, const JointLimits& limits,
                         const SpdQueryOptions& query_options, PreparedReference* out) {
@@ -96,6 +46,7 @@ Status PrepareReference(const ndf::NdfModel& model, const GoalReference& referen
       prepared.priors.planted_sole_height[side] = sole <= kPlantedFootHeight ? std::max(sole, 0.0f) : -1.0f;
     }
   }
+  prepared.priors.faces_front = reference.action == GoalAction::kSit;
   prepared.hip_offset = reference.pose.root_translation - SeatSnapPoint(reference.cloud);
   prepared.principal_yaw = PrincipalYaw(reference.cloud);
   *out = std::move(prepared);
@@ -114,6 +65,7 @@ GoalOptions DefaultGoalOptions() {
     w.foot_contact = kDefaultFootContactWeight;
     w.footprint = kDefaultFootprintWeight;
     w.support = kDefaultSupportWeight;
+    w.facing = kDefaultFacingWeight;
     if (i > 0) {
       // After the root stage the body stays where it was placed; only the limbs adapt,
       // under the priors (without them the descriptor term drags the hips off the seat).
@@ -138,8 +90,10 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
   // The object stands on the floor: its lowest point is the floor of E_f and E_k.
   float floor = std::numeric_limits<float>::infinity();
   for (const math::Vec3& p : target_cloud) floor = std::min(floor, p.y());
-  const math::Vec3 snap = SeatSnapPoint(target_cloud);
-  const float target_yaw = PrincipalYaw(target_cloud);
+  SeatRegion seat;
+  ROAM_RETURN_IF_ERROR(BuildSeatRegion(target_cloud, &seat));
+  const math::Vec3 snap = seat.snap;
+  const float target_yaw = seat.yaw;
 
   GoalOptions floored = options;
   for (SpdStage& stage : floored.schedule.stages) stage.weights.floor_height = floor;
@@ -163,7 +117,7 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
     for (int t = first_trial; t < trial_count; t += step) {
       const int r = t / starts;
       const PreparedReference& ref = *references[r];
-      statuses[t] = r == prepared_for ? Status::Ok() : e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud);
+      statuses[t] = r == prepared_for ? Status::Ok() : e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud, &seat);
       if (statuses[t].ok()) prepared_for = r, statuses[t] = OptimizeSpdPose(*e, StartPose(ref, snap, yaw_of(t)), first, &trials[t]);
     }
   };
@@ -192,7 +146,7 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
   for (int f = 0; f < finalists; ++f) {
     const int t = order[f];
     const PreparedReference& reference = *references[t / starts];
-    ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud));
+    ROAM_RETURN_IF_ERROR(energy->Prepare(&model, &target, reference.queries, reference.descriptors, &reference.priors, target_cloud, &seat));
     SpdOptimizerOptions rest = floored.schedule;
     rest.cancel = options.cancel;
     rest.stages[0].iterations = root_iterations - first.stages[0].iterations;

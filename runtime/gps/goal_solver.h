@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "gps/goal_references.h"
+#include "gps/seat_region.h"
 #include "gps/spd_optimizer.h"
 #include "ndf/ndf.h"
 
@@ -32,12 +33,6 @@ struct PreparedReference {
 
 Status PrepareReference(const ndf::NdfModel& model, const GoalReference& reference, const JointLimits& limits,
                         const SpdQueryOptions& query_options, PreparedReference* out);
-
-// Where a cloud's seat is: x, z of the centroid and the height of the highest dense
-// horizontal layer of points in a 10 cm column there (a seat's top, not its backrest).
-math::Vec3 SeatSnapPoint(std::span<const math::Vec3> cloud);
-// Angle about +Y of the cloud's principal horizontal axis, in [0, π).
-float PrincipalYaw(std::span<const math::Vec3> cloud);
 
 struct GoalOptions {
   SpdOptimizerOptions schedule = PaperSpdSchedule();  // stage 0 is run once per yaw start

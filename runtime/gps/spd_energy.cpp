@@ -12,6 +12,10 @@
 namespace roam::gps {
 namespace {
 
+constexpr float kSupportMargin = 0.04f;  // E_s: how far inside the seat's outline the hips stay
+constexpr float kSupportLift = 0.03f;
+constexpr float kFacingCos = 0.866f;     // E_o: within 30° of the seat's front costs nothing    // E_s: and how far above its height at least
+
 bool Finite(const SpdPose& pose) {
   if (!pose.root_translation.allFinite()) return false;
   for (const math::Vec3& r : pose.rotations) {
@@ -123,7 +127,8 @@ Status ComputeSpdDescriptors(const ndf::NdfModel& model, const ndf::ObjectLatent
 }
 
 Status SpdEnergy::Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* target, std::span<const SpdQuery> queries,
-                          std::span<const float> reference, const SpdPriors* priors, std::span<const math::Vec3> obstacle) {
+                          std::span<const float> reference, const SpdPriors* priors, std::span<const math::Vec3> obstacle,
+                          const SeatRegion* seat) {
   if (model == nullptr || target == nullptr) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy: model or target is null");
   if (queries.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SpdEnergy: no queries");
   if (reference.size() != queries.size() * static_cast<size_t>(model->config.DescriptorDim())) {
@@ -142,6 +147,7 @@ Status SpdEnergy::Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* t
   reference_ = reference;
   priors_ = priors;
   obstacle_ = obstacle;
+  seat_ = seat;
   near_obstacle_.assign(obstacle.size(), math::Vec3::Zero());
   footprint_centre_.setZero();
   footprint_radius_ = 0.0f;
@@ -217,24 +223,40 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
       position_gradients_[kHips] += (2.0f * weights.footprint * out / d.norm()) * d;
     }
   }
-  // λ_s max(0, d − 2 cm)², d = horizontal distance from the hips to the nearest obstacle
-  // point 2–30 cm below them: the body rests on something.
+  // λ_s (max(0, m − depth(hips))² + max(0, seat + 3 cm − hips_y)²): the hips at least m
+  // inside the sitting surface's outline seen from above (m = 4 cm, or half the surface's
+  // depth on a small stool top), and above it, not under a stool's thin top.
   terms->support = 0.0f;
-  if (weights.support > 0.0f && !obstacle_.empty()) {
-    const math::Vec3& hips = positions_[kHips];
-    float best = std::numeric_limits<float>::infinity();
-    math::Vec3 towards = math::Vec3::Zero();
-    for (const math::Vec3& p : obstacle_) {
-      const float below = hips.y() - p.y();
-      if (below < 0.02f || below > 0.30f) continue;
-      const float d2 = (p.x() - hips.x()) * (p.x() - hips.x()) + (p.z() - hips.z()) * (p.z() - hips.z());
-      if (d2 < best) best = d2, towards = math::Vec3(hips.x() - p.x(), 0.0f, hips.z() - p.z());
+  if (weights.support > 0.0f && seat_ != nullptr && !seat_->empty()) {
+    const float margin = std::min(kSupportMargin, 0.5f * seat_->deepest);
+    math::Vec3 towards;
+    const float excess = margin - seat_->Depth(positions_[kHips], &towards);
+    if (excess > 0.0f) {
+      terms->support += weights.support * excess * excess;
+      position_gradients_[kHips] -= (2.0f * weights.support * excess) * towards;
     }
-    if (std::isfinite(best)) {
-      const float d = std::sqrt(best), excess = d - 0.02f;
-      if (excess > 0.0f) {
-        terms->support = weights.support * excess * excess;
-        position_gradients_[kHips] += (2.0f * weights.support * excess / d) * towards;
+    const float under = seat_->snap.y() + kSupportLift - positions_[kHips].y();
+    if (under > 0.0f) {
+      terms->support += weights.support * under * under;
+      position_gradients_[kHips].y() -= 2.0f * weights.support * under;
+    }
+  }
+  // λ_o max(0, c − f·front)², f = the pelvis forward (left hip − right hip) × up, horizontal
+  // and normalised, c = cos 30°: a sitter faces away from the backrest.
+  terms->facing = 0.0f;
+  if (weights.facing > 0.0f && seat_ != nullptr && seat_->has_front && priors_ != nullptr && priors_->faces_front) {
+    const math::Vec3 d = positions_[kLeftUpLeg] - positions_[kRightUpLeg];
+    const float n = std::hypot(d.x(), d.z());
+    if (n > 1e-6f) {
+      const math::Vec3& front = seat_->front;
+      const float along = (-d.z() * front.x() + d.x() * front.z()) / n;
+      const float short_by = kFacingCos - along;
+      if (short_by > 0.0f) {
+        terms->facing = weights.facing * short_by * short_by;
+        const float scale = -2.0f * weights.facing * short_by;
+        const math::Vec3 d_along(front.z() / n - along * d.x() / (n * n), 0.0f, -front.x() / n - along * d.z() / (n * n));
+        position_gradients_[kLeftUpLeg] += scale * d_along;
+        position_gradients_[kRightUpLeg] -= scale * d_along;
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gps/pose_priors.h"
+#include "gps/seat_region.h"
 #include "gps/spd_queries.h"
 #include "ndf/ndf.h"
 #include "skeleton/canonical_skeleton.h"
@@ -52,7 +53,8 @@ struct SpdWeights {
   float body_scale = 1.0f;                  // × the canonical body's capsule radii (spd_energy.cpp)
   float foot_contact = 0.0f;                // λ_k: soles kept at the reference's height above the floor
   float footprint = 0.0f;                   // λ_t: hips kept over the obstacle's horizontal footprint
-  float support = 0.0f;                     // λ_s: obstacle points right below the hips (a seat under them)
+  float support = 0.0f;                     // λ_s: hips kept over the sitting surface (needs a SeatRegion)
+  float facing = 0.0f;                      // λ_o: pelvis facing away from the backrest (SeatRegion::front)
   SpdWeights() { group.fill(1.0f); }
 };
 
@@ -65,7 +67,8 @@ struct SpdTerms {
   float foot = 0.0f;        // λ_k E_k (beyond the paper: planted feet stay planted)
   float footprint = 0.0f;   // λ_t E_t (beyond the paper: one sits or lies on the object, not beside it)
   float support = 0.0f;     // λ_s E_s (beyond the paper: ... and on a surface, not in front of it)
-  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint + support; }
+  float facing = 0.0f;      // λ_o E_o (beyond the paper: ... facing away from its backrest)
+  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint + support + facing; }
 };
 
 // What E_a and E_r compare against: the joint limits and the reference pose's canonical joint
@@ -76,6 +79,8 @@ struct SpdPriors {
   // Per foot (left, right): the reference sole's height above the floor when that foot is
   // planted (≤ kPlantedFootHeight), else a negative value and E_k ignores the foot.
   std::array<float, 2> planted_sole_height{-1.0f, -1.0f};
+  // Whether the pose faces the seat's front (a sitting pose; E_o applies), or not (lying).
+  bool faces_front = false;
   SpdPriors() { canonical_reference.fill(math::Vec3::Zero()); }
 };
 
@@ -90,10 +95,11 @@ Status ComputeSpdDescriptors(const ndf::NdfModel& model, const ndf::ObjectLatent
 class SpdEnergy {
  public:
   // `priors` may be null when the weights never switch E_a / E_r on; `obstacle` (the target's
-  // points, world metres) may be empty when λ_c stays 0. All are borrowed, not copied.
+  // points, world metres) may be empty when λ_c, λ_t stay 0; `seat` may be null when λ_s
+  // stays 0 (E_s is then 0). All are borrowed, not copied.
   Status Prepare(const ndf::NdfModel* model, const ndf::ObjectLatent* target, std::span<const SpdQuery> queries,
                  std::span<const float> reference, const SpdPriors* priors = nullptr,
-                 std::span<const math::Vec3> obstacle = {});
+                 std::span<const math::Vec3> obstacle = {}, const SeatRegion* seat = nullptr);
   // Energy terms at `pose`; `gradient` (optional) receives dE/d(root translation) and
   // dE/dθ_j. ROAM_ERROR_INVALID_ARGUMENT before Prepare, for a non-finite pose, or for
   // λ_a / λ_r > 0 without priors.
@@ -106,6 +112,7 @@ class SpdEnergy {
   std::span<const float> reference_;
   const SpdPriors* priors_ = nullptr;
   std::span<const math::Vec3> obstacle_;
+  const SeatRegion* seat_ = nullptr;
   std::vector<math::Vec3> near_obstacle_;  // E_c's scratch: the obstacle points near the body
   math::Vec3 footprint_centre_ = math::Vec3::Zero();  // of the obstacle, horizontal
   float footprint_radius_ = 0.0f;                     // largest horizontal distance from it

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "math/rotation.h"
+
 namespace roam::gps {
 namespace {
 
@@ -51,7 +53,12 @@ Status OptimizeSpdPose(SpdEnergy& energy, const SpdPose& start, const SpdOptimiz
       options.rotation_rate < 0) {
     return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "OptimizeSpdPose: step sizes must be finite and >= 0");
   }
-  std::vector<float> params(kParameterCount), gradient_vector(kParameterCount), rates(kParameterCount);
+  std::vector<float> params(kParameterCount), gradient_vector(kParameterCount), rates(kParameterCount), scaled_rates(kParameterCount);
+  // Adam step sizes that do not depend on the object's yaw: the horizontal translation shares
+  // one second moment (x and z are turned into each other by a yaw).
+  std::vector<int> groups(kParameterCount);
+  for (int i = 0; i < kParameterCount; ++i) groups[i] = i;
+  groups[2] = 0;
   ToVector(start, params);
   SpdPose pose = start, gradient, best = start;
   SpdTerms terms;
@@ -64,6 +71,7 @@ Status OptimizeSpdPose(SpdEnergy& energy, const SpdPose& start, const SpdOptimiz
       rates[i] = moves ? (i < 3 ? options.translation_rate * stage.translation_scale : options.rotation_rate) : 0.0f;
     }
     adam.Reset(kParameterCount);  // a fresh optimiser per stage: the energy changes between stages
+    adam.ShareSecondMoments(groups);
     float best_energy = std::numeric_limits<float>::infinity();
     float window_start_energy = best_energy;  // best energy `patience` iterations ago
     for (int it = 0; it <= stage.iterations; ++it) {
@@ -81,7 +89,21 @@ Status OptimizeSpdPose(SpdEnergy& energy, const SpdPose& start, const SpdOptimiz
       }
       if (last) break;
       ToVector(gradient, gradient_vector);
-      adam.Step(params, gradient_vector, rates);
+      // The root turns in its own frame, q0 <- q0 · Exp(δ): the gradient in δ at 0 is
+      // Jr(θ0)^-T ∂E/∂θ0 (math::RightJacobian). Adam's moments then do not depend on
+      // which way the object faces in the world.
+      const math::Vec3 theta0(params[3], params[4], params[5]);
+      const math::Vec3 body = math::RightJacobian(theta0).transpose().inverse() * gradient.rotations[0];
+      for (int a = 0; a < 3; ++a) params[3 + a] = 0.0f, gradient_vector[3 + a] = body[a];
+      // Step sizes fall from 1× to 0.1× over the stage (cosine), so a stage settles into its
+      // minimum instead of circling it at the full step: placements of one seat that differ by
+      // rounding then end in the same minimum.
+      const float fall = 0.55f + 0.45f * std::cos(3.14159265f * static_cast<float>(it) / static_cast<float>(std::max(stage.iterations, 1)));
+      for (int i = 0; i < kParameterCount; ++i) scaled_rates[i] = rates[i] * fall;
+      adam.Step(params, gradient_vector, scaled_rates);
+      const math::Vec3 delta(params[3], params[4], params[5]);
+      const math::Vec3 turned = math::RotationVectorFromQuat(math::QuatFromRotationVector(theta0) * math::QuatFromRotationVector(delta));
+      for (int a = 0; a < 3; ++a) params[3 + a] = turned[a];
       ++out->iterations;
     }
     out->stage_energy.push_back(best_energy);

@@ -53,6 +53,13 @@ bool IsSofa(const std::string& category) {
          category.find("chaise") != std::string::npos;
 }
 
+// FNV-1a of the seat's name.
+uint64_t NameSeed(const std::string& name) {
+  uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -185,7 +192,7 @@ int main(int argc, char** argv) {
     PointCloud cloud;
     SurfaceSamplingOptions sampling;
     sampling.count = 2000;
-    sampling.seed = 7 + i;
+    sampling.seed = 7 + NameSeed(seat.name);  // by name: a seat gets the same cloud in any folder
     if (Status s = SampleSurface(seat.mesh, sampling, &cloud); !s.ok()) return Fail(s);
     const std::vector<const gps::PreparedReference*> candidates = pick(seat.category);
     if (candidates.empty()) return Fail(Status::Error(ROAM_ERROR_UNSUPPORTED, "no reference for action " + action));
@@ -201,8 +208,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<GoalPoseJudge> judge;
     if (Status js = GoalPoseJudge::Create(seat.mesh, front, 0.0f, &judge); !js.ok()) return Fail(js);
     const GoalPoseMetrics m = judge->Measure(result.pose);
-    std::printf("(%d thread%s per goal)\n", options.threads, options.threads == 1 ? "" : "s");
-  std::printf("%-36s %-9s %-10s %7.3f %4d %6.3f %6.3f %6.2f %8.2f %5d %6.0f\n", seat.name.c_str(), seat.category.c_str(),
+    std::printf("%-36s %-9s %-10s %7.3f %4d %6.3f %6.3f %6.2f %8.2f %5d %6.0f\n", seat.name.c_str(), seat.category.c_str(),
                 reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos,
                 result.energy, result.iterations, ms);
     if (Arg(argc, argv, "--verbose")) {
@@ -214,6 +220,12 @@ int main(int argc, char** argv) {
         if (tree->WindingNumber(p[j]) > 0.5) std::printf(" %s", CanonicalSkeleton().joint_names[j].c_str());
       }
       std::printf("\n");
+      gps::SeatRegion region;
+      gps::BuildSeatRegion(cloud.points, &region);
+      std::printf("   seat surface: snap height %.3f m above the floor, %d points, %.2f x %.2f m grid, deepest %.3f m, front %s (cos to the true front %.2f)\n",
+                  region.snap.y() - cloud.points[0].y() + (cloud.points[0].y() - [&] { float f = 1e9f; for (const Vec3& p : cloud.points) f = std::min(f, p.y()); return f; }()),
+                  region.points, region.columns * region.cell, region.rows * region.cell, region.deepest,
+                  region.has_front ? "found" : "none", region.front.dot(front));
     }
     if (csv) {
       std::fprintf(csv, "%s,%s,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(),
