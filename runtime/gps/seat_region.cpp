@@ -18,7 +18,7 @@ constexpr float kSittableDepth = 0.08f;  // a surface 16 cm across or more can b
 constexpr float kSnapColumn = 0.10f;  // the snap height: surface points this close horizontally
 constexpr std::pair<float, float> kBackAbove{0.15f, 0.80f};  // a backrest: this high above the seat ...
 constexpr float kBackOutside = 0.25f;  // ... over the seat or this far beyond its edge (which stops short of a backrest)
-constexpr float kBackRadius = 0.70f;   // ... and this close to the snap point (a long sofa's own stretch)
+constexpr float kBackRadius = 1.00f;   // ... and this close to the snap point (a long or curved sofa's own stretch)
 constexpr int kFewestBackPoints = 20;
 constexpr float kBackOffset = 0.08f;   // metres behind the snap point, on average
 constexpr int kMaxCells = 250000;     // grid cap (a 10 m sofa still fits at 2 cm)

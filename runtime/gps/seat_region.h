@@ -35,7 +35,7 @@ struct SeatRegion {
   float deepest = 0.0f;                    // the largest depth: half the narrowest width, roughly
   int points = 0;                          // cloud points on the surface
   // The way a sitter faces: away from a backrest (the points 15–80 cm above the seat, over it
-  // or within 25 cm of its edge and within 70 cm of the snap point, when their mean lies 8 cm
+  // or within 25 cm of its edge and within 1 m of the snap point, when their mean lies 8 cm
   // or more behind the snap point). Armrests, symmetric,
   // cancel out. No backrest (a stool, a bench): has_front is false.
   bool has_front = false;

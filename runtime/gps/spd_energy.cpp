@@ -13,8 +13,8 @@ namespace roam::gps {
 namespace {
 
 constexpr float kSupportMargin = 0.04f;  // E_s: how far inside the seat's outline the hips stay
-constexpr float kSupportLift = 0.03f;
-constexpr float kFacingCos = 0.866f;     // E_o: within 30° of the seat's front costs nothing    // E_s: and how far above its height at least
+constexpr float kSupportLift = 0.08f;    // E_s: and how far above its height at least
+constexpr float kFacingCos = 0.94f;      // E_o: within 20° of the seat's front costs nothing
 
 bool Finite(const SpdPose& pose) {
   if (!pose.root_translation.allFinite()) return false;
@@ -242,7 +242,7 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
     }
   }
   // λ_o max(0, c − f·front)², f = the pelvis forward (left hip − right hip) × up, horizontal
-  // and normalised, c = cos 30°: a sitter faces away from the backrest.
+  // and normalised, c = cos 20°: a sitter faces away from the backrest.
   terms->facing = 0.0f;
   if (weights.facing > 0.0f && seat_ != nullptr && seat_->has_front && priors_ != nullptr && priors_->faces_front) {
     const math::Vec3 d = positions_[kLeftUpLeg] - positions_[kRightUpLeg];
