@@ -373,7 +373,7 @@ typedef struct roam_goal_desc {
   roam_seat_category category;      /* which pair(s) to transfer; see roam_seat_category */
   roam_goal_reference reference;    /* {0}: chosen by action and category */
   uint32_t seed;                    /* query sampling seed; 0: 1. Same seed, same pose */
-  uint32_t yaw_starts;              /* starting orientations tried; 0: 4, at most 64 */
+  uint32_t yaw_starts;              /* starting orientations tried; 0: 8, at most 64 */
   uint32_t threads;                 /* threads screening the starts (the worker + threads-1 of
                                        its own); 0: 1. The pose does not depend on it */
   roam_goal_callback callback;      /* optional */

@@ -249,7 +249,7 @@ ROAM_API roam_result roam_goal_submit(roam_context* ctx, const roam_goal_desc* d
     }
     request->action = action;
     request->seed = desc->seed ? desc->seed : 1;
-    request->yaw_starts = desc->yaw_starts ? static_cast<int>(desc->yaw_starts) : 4;
+    request->yaw_starts = desc->yaw_starts ? static_cast<int>(desc->yaw_starts) : roam::gps::kDefaultYawStarts;
     request->threads = desc->threads ? static_cast<int>(desc->threads) : 1;
     request->callback = desc->callback;
     request->user_data = desc->user_data;

@@ -37,7 +37,7 @@ struct GoalRequest {
   std::shared_ptr<const StoredObject> object;
   std::vector<std::shared_ptr<const StoredReference>> references;  // candidates, chosen by energy
   uint32_t seed = 1;
-  int yaw_starts = 4;
+  int yaw_starts = gps::kDefaultYawStarts;
   int threads = 1;
   roam_action action = ROAM_ACTION_SIT;
   roam_goal_callback callback = nullptr;

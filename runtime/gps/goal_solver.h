@@ -34,9 +34,13 @@ struct PreparedReference {
 Status PrepareReference(const ndf::NdfModel& model, const GoalReference& reference, const JointLimits& limits,
                         const SpdQueryOptions& query_options, PreparedReference* out);
 
+// Starting yaws tried by default: with 8 (every 45°), one start is within 22.5° of any
+// seat's best orientation (4 left the Winchester armchair's thigh in its arm, docs/gps.md).
+inline constexpr int kDefaultYawStarts = 8;
+
 struct GoalOptions {
   SpdOptimizerOptions schedule = PaperSpdSchedule();  // stage 0 is run once per yaw start
-  int yaw_starts = 4;  // evenly spaced about the principal axis; 1 = the principal axis only
+  int yaw_starts = kDefaultYawStarts;  // evenly spaced about the principal axis; 1 = the principal axis only
   // Each start runs this many root-stage iterations; only the best start finishes the stage.
   int screen_iterations = 20;
   // How many of the best screened trials run the whole schedule (the lowest final energy wins).
