@@ -41,3 +41,27 @@ TEST_CASE("Adam minimises a quadratic whose curvatures differ by 10^4") {
 
 }  // namespace
 }  // namespace roam
+
+// Shared second moments make a step turn with the gradient: the solver's x and z translation
+// share one, so its steps do not depend on which way the seat faces.
+TEST_CASE("Adam: parameters sharing a second moment step along a turned gradient, turned") {
+  const float angle = 0.7f, c = std::cos(angle), s = std::sin(angle);
+  const std::vector<int> groups = {0, 0};
+  const std::vector<float> rates = {0.1f, 0.1f};
+  std::vector<float> a = {0.0f, 0.0f}, b = {0.0f, 0.0f};
+  roam::gps::Adam plain, turned, unshared;
+  plain.Reset(2), turned.Reset(2), unshared.Reset(2);
+  plain.ShareSecondMoments(groups), turned.ShareSecondMoments(groups);
+  std::vector<float> u = {0.0f, 0.0f};
+  for (int step = 0; step < 5; ++step) {
+    const float gx = 1.0f + 0.3f * step, gz = 0.2f - 0.1f * step;  // some varying gradient
+    const std::vector<float> g = {gx, gz}, gt = {c * gx - s * gz, s * gx + c * gz};
+    plain.Step(a, g, rates);
+    turned.Step(b, gt, rates);
+    unshared.Step(u, gt, rates);
+  }
+  CHECK(b[0] == doctest::Approx(c * a[0] - s * a[1]).epsilon(1e-5));
+  CHECK(b[1] == doctest::Approx(s * a[0] + c * a[1]).epsilon(1e-5));
+  // Per-parameter moments (the default) do not have this property.
+  CHECK(std::abs(u[0] - b[0]) + std::abs(u[1] - b[1]) > 1e-3f);
+}

@@ -88,7 +88,8 @@ TEST_CASE("SPD energy: zero at the reference, positive away from it, gradient ma
 }
 
 // The terms beyond E_d (floor, angle limits, canonical-pose prior, body clearance, planted
-// feet, footprint), each switched on where it is active, agree with finite differences.
+// feet, footprint, seat support, facing), each switched on where it is active, agree with
+// finite differences.
 TEST_CASE("SPD energy: every regulariser's gradient matches finite differences") {
   Setup s;
   const std::vector<Vec3> cloud = test::SeatCloud(800, 2);
@@ -99,8 +100,12 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
     priors.limits.upper[j] = s.reference_pose.rotations[j] + Vec3::Constant(0.02f);
   }
   priors.planted_sole_height = {0.0f, 0.02f};
+  priors.faces_front = true;
+  gps::SeatRegion seat;
+  REQUIRE(gps::BuildSeatRegion(cloud, &seat).ok());
+  REQUIRE(seat.has_front);
   gps::SpdEnergy energy;
-  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference, &priors, cloud).ok());
+  REQUIRE(energy.Prepare(&s.model, &s.object, s.queries, s.reference, &priors, cloud, &seat).ok());
   gps::SpdWeights weights;
   weights.floor = 50.0f;
   weights.floor_height = 0.3f;
@@ -110,23 +115,35 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
   weights.body_scale = 2.0f;  // a thick body, so many capsules reach the seat's points
   weights.foot_contact = 20.0f;
   weights.footprint = 20.0f;
+  weights.support = 200.0f;
+  weights.facing = 20.0f;
 
   std::mt19937 rng(5);
   auto random_direction = [&] { return RandomDirection(rng); };
-  for (const Vec3& shift : {Vec3(0.0f, -0.05f, 0.0f), Vec3(1.2f, 0.0f, 0.4f)}) {  // on the seat, then beside it
+  // On the seat, then beside it, then on it turned to face the backrest.
+  for (const Vec3& shift : {Vec3(0.0f, -0.05f, 0.0f), Vec3(1.2f, 0.0f, 0.4f), Vec3(0.0f, -0.02f, 0.0f)}) {
     gps::SpdPose pose = Step(s.reference_pose, random_direction(), 1.0f);
     pose.root_translation += shift;
+    const bool turned = shift.y() == -0.02f;
+    if (turned) {
+      const math::Quat half_turn(Eigen::AngleAxisf(3.14159265f, Vec3::UnitY()));
+      pose.rotations[0] = math::RotationVectorFromQuat(half_turn * math::QuatFromRotationVector(pose.rotations[0]));
+    }
     gps::SpdTerms terms;
     gps::SpdPose gradient;
     REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok());
     MESSAGE("E_f " << terms.floor << " E_a " << terms.angle << " E_r " << terms.prior << " E_c " << terms.clearance << " E_k "
-                   << terms.foot << " E_t " << terms.footprint);
+                   << terms.foot << " E_t " << terms.footprint << " E_s " << terms.support << " E_o " << terms.facing);
     CHECK(terms.floor > 0.0f);
     CHECK(terms.angle > 0.0f);
     CHECK(terms.prior > 0.0f);
     CHECK(terms.foot > 0.0f);
     if (shift.x() == 0.0f) CHECK(terms.clearance > 0.0f);
-    else CHECK(terms.footprint > 0.0f);
+    else {
+      CHECK(terms.footprint > 0.0f);
+      CHECK(terms.support > 0.0f);
+    }
+    if (turned) CHECK(terms.facing > 0.0f);
     const float h = 1e-3f;
     for (int trial = 0; trial < 4; ++trial) {
       const gps::SpdPose d = random_direction();
