@@ -112,11 +112,24 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
     const PreparedReference& ref = *references[t / starts];
     return target_yaw - ref.principal_yaw + 2.0f * kPi * static_cast<float>(t % starts) / static_cast<float>(starts);
   };
+  // A sitting start that faces the backrest (more than 90° off the seat's front) would only
+  // lose to E_o: it is not screened, which halves the trials on seats with a backrest.
+  auto faces_away = [&](int t) {
+    const PreparedReference& ref = *references[t / starts];
+    if (!seat.has_front || !ref.priors.faces_front) return false;
+    const std::array<math::Vec3, kCanonicalJointCount> p = SpdPoseJointPositions(StartPose(ref, snap, yaw_of(t)));
+    const math::Vec3 d = p[kLeftUpLeg] - p[kRightUpLeg];
+    return -d.z() * seat.front.x() + d.x() * seat.front.z() < 0.0f;  // ((L − R) × up) · front
+  };
   auto screen = [&](SpdEnergy* e, int first_trial, int step) {
     int prepared_for = -1;  // Prepare allocates: once per pair, not per trial
     for (int t = first_trial; t < trial_count; t += step) {
       const int r = t / starts;
       const PreparedReference& ref = *references[r];
+      if (faces_away(t)) {
+        trials[t].stage_energy.assign(1, std::numeric_limits<float>::infinity());
+        continue;
+      }
       statuses[t] = r == prepared_for ? Status::Ok() : e->Prepare(&model, &target, ref.queries, ref.descriptors, &ref.priors, target_cloud, &seat);
       if (statuses[t].ok()) prepared_for = r, statuses[t] = OptimizeSpdPose(*e, StartPose(ref, snap, yaw_of(t)), first, &trials[t]);
     }
