@@ -12,6 +12,7 @@ namespace roam::gps {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
+constexpr float kTorsoLean = 0.1f;  // E_u's slack on the reference torso's vertical cosine
 
 // The reference pose turned by `yaw` about +Y, its hips put at snap + R·hip_offset.
 SpdPose StartPose(const PreparedReference& reference, const math::Vec3& snap, float yaw) {
@@ -47,6 +48,11 @@ Status PrepareReference(const ndf::NdfModel& model, const GoalReference& referen
     }
   }
   prepared.priors.faces_front = reference.action == GoalAction::kSit;
+  {
+    // E_u: the torso may lean up to ~0.1 (in the cosine) further than the reference's.
+    const std::array<math::Vec3, kCanonicalJointCount> p = SpdPoseJointPositions(reference.pose);
+    prepared.priors.torso_up_min = (p[kNeck] - p[kHips]).normalized().y() - kTorsoLean;
+  }
   prepared.hip_offset = reference.pose.root_translation - SeatSnapPoint(reference.cloud);
   prepared.principal_yaw = PrincipalYaw(reference.cloud);
   *out = std::move(prepared);
@@ -66,6 +72,7 @@ GoalOptions DefaultGoalOptions() {
     w.footprint = kDefaultFootprintWeight;
     w.support = kDefaultSupportWeight;
     w.facing = kDefaultFacingWeight;
+    w.upright = kDefaultUprightWeight;
     if (i > 0) {
       // After the root stage the body stays where it was placed; only the limbs adapt,
       // under the priors (without them the descriptor term drags the hips off the seat).

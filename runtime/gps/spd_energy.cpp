@@ -260,6 +260,22 @@ Status SpdEnergy::Evaluate(const SpdPose& pose, const SpdWeights& weights, SpdTe
       }
     }
   }
+  // λ_u max(0, c_min − c)², c = the vertical part of the hips→neck direction: the root stage
+  // may not lower planted feet by pitching the whole body forward (bar-height stools).
+  terms->upright = 0.0f;
+  if (weights.upright > 0.0f && priors_ != nullptr && priors_->torso_up_min > -1.0f) {
+    const math::Vec3 v = positions_[kNeck] - positions_[kHips];
+    const float n = v.norm();
+    const float c = v.y() / std::max(n, 1e-6f);
+    const float short_by = priors_->torso_up_min - c;
+    if (short_by > 0.0f && n > 1e-6f) {
+      terms->upright = weights.upright * short_by * short_by;
+      const math::Vec3 dc = (math::Vec3::UnitY() - c * v / n) / n;
+      const math::Vec3 g = -2.0f * weights.upright * short_by * dc;
+      position_gradients_[kNeck] += g;
+      position_gradients_[kHips] -= g;
+    }
+  }
   terms->clearance = 0.0f;
   if (weights.clearance > 0.0f && !obstacle_.empty()) {
     // Only points inside the body's padded bounding box can touch a capsule: one pass over the

@@ -55,6 +55,7 @@ struct SpdWeights {
   float footprint = 0.0f;                   // λ_t: hips kept over the obstacle's horizontal footprint
   float support = 0.0f;                     // λ_s: hips kept over the sitting surface (needs a SeatRegion)
   float facing = 0.0f;                      // λ_o: pelvis facing away from the backrest (SeatRegion::front)
+  float upright = 0.0f;                     // λ_u: torso no more tilted than the reference's (SpdPriors::torso_up_min)
   SpdWeights() { group.fill(1.0f); }
 };
 
@@ -68,7 +69,8 @@ struct SpdTerms {
   float footprint = 0.0f;   // λ_t E_t (beyond the paper: one sits or lies on the object, not beside it)
   float support = 0.0f;     // λ_s E_s (beyond the paper: ... and on a surface, not in front of it)
   float facing = 0.0f;      // λ_o E_o (beyond the paper: ... facing away from its backrest)
-  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint + support + facing; }
+  float upright = 0.0f;     // λ_u E_u (beyond the paper: ... sitting up, not folded over)
+  float Total() const { return descriptor + floor + angle + prior + clearance + foot + footprint + support + facing + upright; }
 };
 
 // What E_a and E_r compare against: the joint limits and the reference pose's canonical joint
@@ -81,6 +83,8 @@ struct SpdPriors {
   std::array<float, 2> planted_sole_height{-1.0f, -1.0f};
   // Whether the pose faces the seat's front (a sitting pose; E_o applies), or not (lying).
   bool faces_front = false;
+  // E_u's bound: the least vertical part of the hips→neck direction (−1: no bound).
+  float torso_up_min = -1.0f;
   SpdPriors() { canonical_reference.fill(math::Vec3::Zero()); }
 };
 

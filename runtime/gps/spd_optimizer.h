@@ -47,6 +47,7 @@ inline constexpr float kDefaultFootContactWeight = 1000.0f;
 inline constexpr float kDefaultFootprintWeight = 1000.0f;
 inline constexpr float kDefaultSupportWeight = 10000.0f;
 inline constexpr float kDefaultFacingWeight = 100.0f;
+inline constexpr float kDefaultUprightWeight = 1000.0f;
 
 struct SpdResult {
   SpdPose pose;                     // the lowest-energy pose seen in the last stage

@@ -106,6 +106,7 @@ GoalPoseMetrics GoalPoseJudge::Measure(const gps::SpdPose& pose) const {
   m.lowest_foot = std::min({p[kLeftToeBase].y(), p[kRightToeBase].y(), p[kLeftFoot].y() - kCanonicalAnkleHeight,
                             p[kRightFoot].y() - kCanonicalAnkleHeight}) - floor_;
   m.facing_cos = PelvisForward(p).dot(front_);
+  m.torso_up = (p[kNeck] - p[kHips]).normalized().y();
   return m;
 }
 

@@ -17,6 +17,7 @@ struct GoalPoseMetrics {
   float max_penetration = 0.0f; // deepest of them, metres
   float lowest_foot = 0.0f;     // lowest sole point (toe base, ankle − ankle height) above the floor
   float facing_cos = 0.0f;      // pelvis forward · the seat's front (both horizontal)
+  float torso_up = 0.0f;        // the hips→neck direction's vertical part: 1 upright, 0 folded flat
 };
 
 // The skeleton points checked for penetration: every joint except the three tips of the

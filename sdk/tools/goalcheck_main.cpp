@@ -171,7 +171,7 @@ int main(int argc, char** argv) {
   }
   gps::SpdEnergy energy;
   std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
-  if (csv) std::fprintf(csv, "seat,category,object_height_m,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,energy,iterations,ms\n");
+  if (csv) std::fprintf(csv, "seat,category,object_height_m,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,torso_up,energy,iterations,ms\n");
   std::printf("(%d thread%s per goal)\n", options.threads, options.threads == 1 ? "" : "s");
   std::printf("%-36s %-9s %-10s %7s %4s %6s %6s %6s %8s %5s %6s\n", "seat", "category", "reference", "hip_clr", "in", "pen", "foot",
               "facing", "energy", "iters", "ms");
@@ -231,8 +231,8 @@ int main(int argc, char** argv) {
     if (csv) {
       float low = std::numeric_limits<float>::infinity(), high = -low;  // the object's height: does it rise to a backrest?
       for (const Vec3& p : seat.mesh.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-      std::fprintf(csv, "%s,%s,%.3f,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(), high - low,
-                   reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos,
+      std::fprintf(csv, "%s,%s,%.3f,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(), high - low,
+                   reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos, m.torso_up,
                    result.energy, result.iterations, ms);
     }
     if (out_dir) {

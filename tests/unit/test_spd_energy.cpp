@@ -88,7 +88,7 @@ TEST_CASE("SPD energy: zero at the reference, positive away from it, gradient ma
 }
 
 // The terms beyond E_d (floor, angle limits, canonical-pose prior, body clearance, planted
-// feet, footprint, seat support, facing), each switched on where it is active, agree with
+// feet, footprint, seat support, facing, upright torso), each switched on where it is active, agree with
 // finite differences.
 TEST_CASE("SPD energy: every regulariser's gradient matches finite differences") {
   Setup s;
@@ -101,6 +101,7 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
   }
   priors.planted_sole_height = {0.0f, 0.02f};
   priors.faces_front = true;
+  priors.torso_up_min = 0.999f;  // stricter than any perturbed pose: E_u is on everywhere
   gps::SeatRegion seat;
   REQUIRE(gps::BuildSeatRegion(cloud, &seat).ok());
   REQUIRE(seat.has_front);
@@ -117,6 +118,7 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
   weights.footprint = 20.0f;
   weights.support = 200.0f;
   weights.facing = 20.0f;
+  weights.upright = 50.0f;
 
   std::mt19937 rng(5);
   auto random_direction = [&] { return RandomDirection(rng); };
@@ -133,7 +135,8 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
     gps::SpdPose gradient;
     REQUIRE(energy.Evaluate(pose, weights, &terms, &gradient).ok());
     MESSAGE("E_f " << terms.floor << " E_a " << terms.angle << " E_r " << terms.prior << " E_c " << terms.clearance << " E_k "
-                   << terms.foot << " E_t " << terms.footprint << " E_s " << terms.support << " E_o " << terms.facing);
+                   << terms.foot << " E_t " << terms.footprint << " E_s " << terms.support << " E_o " << terms.facing
+                   << " E_u " << terms.upright);
     CHECK(terms.floor > 0.0f);
     CHECK(terms.angle > 0.0f);
     CHECK(terms.prior > 0.0f);
@@ -144,6 +147,7 @@ TEST_CASE("SPD energy: every regulariser's gradient matches finite differences")
       CHECK(terms.support > 0.0f);
     }
     if (turned) CHECK(terms.facing > 0.0f);
+    CHECK(terms.upright > 0.0f);
     const float h = 1e-3f;
     for (int trial = 0; trial < 4; ++trial) {
       const gps::SpdPose d = random_direction();

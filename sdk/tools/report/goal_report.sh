@@ -5,7 +5,8 @@
 # Chromium) and tiles the pictures into one contact sheet.
 #   sdk/tools/report/goal_report.sh BUILD_DIR SHARED_DATA_DIR OUT_DIR
 set -euo pipefail
-build=$1 data=$2 out=$3
+build=$1 data=$2
+out=$(mkdir -p "$3" && cd "$3" && pwd)  # absolute: Chromium opens file:// URLs of it
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 mkdir -p "$out/poses" "$out/shots"
 check="$build/sdk/roam-goalcheck --bundle $root/sdk/models/roam_default.roam --seats $data/seats --any-pair 1 --threads 2"

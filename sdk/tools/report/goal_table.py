@@ -2,8 +2,8 @@
 """Markdown table of roam-goalcheck CSVs (docs/gps-report.md): per seat, the figures of the
 seats as they come, the plausibility verdict, and the verdict under a random yaw + shift.
 Plausible = hips 3-25 cm above the surface below them, no skeleton point more than 2 cm
-inside the seat, lowest sole within 5 cm of the floor, and (seats with a backrest) facing
-within 45 degrees of away from it. A seat has no backrest when it is a stool or a bench, or
+inside the seat, lowest sole within 5 cm of the floor, the torso (hips to neck) within 45
+degrees of upright, and (seats with a backrest) facing within 45 degrees of away from it. A seat has no backrest when it is a stool or a bench, or
 when nothing of it rises 0.6 m above the floor (the folding chair, 0.47 m tall, is a stool)."""
 import csv
 import sys
@@ -12,19 +12,20 @@ import sys
 def plausible(r):
     backless = r["category"] in ("stool", "bench") or float(r["object_height_m"]) < 0.6
     return (0.03 <= float(r["hip_clearance_m"]) <= 0.25 and float(r["max_penetration_m"]) <= 0.02
-            and abs(float(r["lowest_foot_m"])) <= 0.05 and (backless or float(r["facing_cos"]) >= 0.7))
+            and abs(float(r["lowest_foot_m"])) <= 0.05 and float(r["torso_up"]) >= 0.7
+            and (backless or float(r["facing_cos"]) >= 0.7))
 
 
 plain = list(csv.DictReader(open(sys.argv[1])))
 moved = {r["seat"]: r for r in csv.DictReader(open(sys.argv[2]))}
-print("| seat | category | pair chosen | hip clearance (m) | points inside | deepest (m) | lowest sole (m) | facing cos | ms | plausible | moved: plausible |")
-print("|---|---|---|---|---|---|---|---|---|---|---|")
+print("| seat | category | pair chosen | hip clearance (m) | points inside | deepest (m) | lowest sole (m) | facing cos | torso up | ms | plausible | moved: plausible |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|")
 for r in plain:
     hip = r["hip_clearance_m"]
     hip = "none below" if hip == "inf" else f"{float(hip):.3f}"
     m = moved.get(r["seat"])
     print(f"| {r['seat']} | {r['category']} | {r['reference']} | {hip} | {r['points_inside']} | {float(r['max_penetration_m']):.3f} | "
-          f"{float(r['lowest_foot_m']):.3f} | {float(r['facing_cos']):.2f} | {float(r['ms']):.0f} | {'yes' if plausible(r) else '**no**'} | "
+          f"{float(r['lowest_foot_m']):.3f} | {float(r['facing_cos']):.2f} | {float(r['torso_up']):.2f} | {float(r['ms']):.0f} | {'yes' if plausible(r) else '**no**'} | "
           f"{('yes' if plausible(m) else '**no**') if m else '-'} |")
 ok = sum(plausible(r) for r in plain)
 ok_moved = sum(plausible(r) for r in moved.values())
