@@ -1,6 +1,7 @@
 #include "gps/seat_region.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -9,7 +10,8 @@ namespace roam::gps {
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-constexpr int kReachNeighbour = 4;
+constexpr size_t kReachNeighbour = 4;
+constexpr float kGridCell = 0.05f;  // metres: LinkReach's search grid
 constexpr std::pair<float, float> kReachRange{0.03f, 0.25f};  // metres
 constexpr std::pair<float, float> kCoverAbove{0.02f, 0.50f};  // what hides a point from above (a side face too)
 constexpr float kLowestSeat = 0.15f;  // metres above the floor: lower surfaces are a base
@@ -32,11 +34,45 @@ float Distance(Uv a, Uv b) { return std::hypot(a.u - b.u, a.v - b.v); }
 // point. For random samples that links about 16 neighbours, well above 2D percolation's 4.5,
 // so a sparsely sampled sofa seat stays one surface and a dense chair seat does not bridge
 // to a rail 10 cm away.
+// The 4th-neighbour search runs on a uniform grid of kGridCell cubes: when the 4th nearest
+// point among the 27 cubes around a point is within one cube, it is exact; otherwise (sparse
+// places) that point falls back to all points.
 std::vector<float> LinkReach(std::span<const math::Vec3> cloud) {
-  std::vector<float> reach(cloud.size()), d2(cloud.size());
+  math::Vec3 lo = cloud[0];
+  for (const math::Vec3& p : cloud) lo = lo.cwiseMin(p);
+  auto key = [&](const math::Vec3& p) {
+    const math::Vec3 c = (p - lo) / kGridCell;
+    return std::array<int, 3>{static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())};
+  };
+  std::vector<std::pair<std::array<int, 3>, size_t>> cells(cloud.size());
+  for (size_t i = 0; i < cloud.size(); ++i) cells[i] = {key(cloud[i]), i};
+  std::sort(cells.begin(), cells.end());
+  auto range = [&](const std::array<int, 3>& k) {
+    const auto first = std::lower_bound(cells.begin(), cells.end(), std::pair{k, size_t{0}});
+    auto last = first;
+    while (last != cells.end() && last->first == k) ++last;
+    return std::pair{first, last};
+  };
+  std::vector<float> reach(cloud.size()), d2;
   for (size_t i = 0; i < cloud.size(); ++i) {
-    for (size_t j = 0; j < cloud.size(); ++j) d2[j] = (cloud[i] - cloud[j]).squaredNorm();
-    std::nth_element(d2.begin(), d2.begin() + kReachNeighbour, d2.end());  // d2[0] is the point itself
+    d2.clear();
+    const std::array<int, 3> k = key(cloud[i]);
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto [first, last] = range({k[0] + dx, k[1] + dy, k[2] + dz});
+          for (auto it = first; it != last; ++it) d2.push_back((cloud[i] - cloud[it->second]).squaredNorm());
+        }
+      }
+    }
+    if (d2.size() <= kReachNeighbour || [&] {
+          std::nth_element(d2.begin(), d2.begin() + kReachNeighbour, d2.end());
+          return d2[kReachNeighbour] > kGridCell * kGridCell;
+        }()) {
+      d2.resize(cloud.size());
+      for (size_t j = 0; j < cloud.size(); ++j) d2[j] = (cloud[i] - cloud[j]).squaredNorm();
+      std::nth_element(d2.begin(), d2.begin() + kReachNeighbour, d2.end());  // d2[0] is the point itself
+    }
     reach[i] = std::clamp(2.0f * std::sqrt(d2[kReachNeighbour]), kReachRange.first, kReachRange.second);
   }
   return reach;
