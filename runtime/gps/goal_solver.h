@@ -4,9 +4,10 @@
 // energy stops falling; the run can be cancelled between iterations.
 //
 // Equivariance: every choice is tied to the object, not to the world frame. The start
-// position comes from the cloud's centroid and seat height, the start yaws from its
-// principal horizontal axis, and FPS and the NDF are rigid-motion invariant. So a
-// yaw-rotated and translated seat gets the same pose, rotated and translated with it.
+// position is the seat region's snap point, the start yaws come from the cloud's principal
+// horizontal axis, FPS and the NDF are rigid-motion invariant, and the optimiser's steps do
+// not depend on the world axes (spd_optimizer.cpp). So a yaw-rotated and translated seat
+// gets the same pose, rotated and translated with it.
 #pragma once
 #include <atomic>
 #include <span>
