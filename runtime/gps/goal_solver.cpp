@@ -37,24 +37,19 @@ Status PrepareReference(const ndf::NdfModel& model, const GoalReference& referen
   ROAM_RETURN_IF_ERROR(ComputeSpdDescriptors(model, latent, prepared.queries, reference.pose, &prepared.descriptors));
   prepared.priors.limits = limits;
   CanonicalJointPositions(reference.pose.rotations, prepared.priors.canonical_reference);
-  float floor = std::numeric_limits<float>::infinity();
-  for (const math::Vec3& p : reference.cloud) floor = std::min(floor, p.y());
-  {
-    const std::array<math::Vec3, kCanonicalJointCount> positions = SpdPoseJointPositions(reference.pose);
-    for (int side = 0; side < 2; ++side) {
-      const int joint = SoleJoint(positions, side);
-      const float sole = positions[joint].y() - (joint == kLeftFoot || joint == kRightFoot ? kCanonicalAnkleHeight : 0.0f) - floor;
-      prepared.priors.planted_sole_height[side] = sole <= kPlantedFootHeight ? std::max(sole, 0.0f) : -1.0f;
-    }
+  SeatRegion seat;
+  ROAM_RETURN_IF_ERROR(BuildSeatRegion(reference.cloud, &seat));
+  const std::array<math::Vec3, kCanonicalJointCount> positions = SpdPoseJointPositions(reference.pose);
+  for (int side = 0; side < 2; ++side) {
+    const int joint = SoleJoint(positions, side);
+    const float sole = positions[joint].y() - (joint == kLeftFoot || joint == kRightFoot ? kCanonicalAnkleHeight : 0.0f) - seat.floor;
+    prepared.priors.planted_sole_height[side] = sole <= kPlantedFootHeight ? std::max(sole, 0.0f) : -1.0f;
   }
   prepared.priors.faces_front = reference.action == GoalAction::kSit;
-  {
-    // E_u: the torso may lean up to ~0.1 (in the cosine) further than the reference's.
-    const std::array<math::Vec3, kCanonicalJointCount> p = SpdPoseJointPositions(reference.pose);
-    prepared.priors.torso_up_min = (p[kNeck] - p[kHips]).normalized().y() - kTorsoLean;
-  }
-  prepared.hip_offset = reference.pose.root_translation - SeatSnapPoint(reference.cloud);
-  prepared.principal_yaw = PrincipalYaw(reference.cloud);
+  // E_u: the torso may lean up to ~0.1 (in the cosine) further than the reference's.
+  prepared.priors.torso_up_min = TorsoUp(positions) - kTorsoLean;
+  prepared.hip_offset = reference.pose.root_translation - seat.snap;
+  prepared.principal_yaw = seat.yaw;
   *out = std::move(prepared);
   return Status::Ok();
 }
@@ -94,13 +89,11 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
   if (options.schedule.stages.empty()) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: no stages");
   if (options.yaw_starts < 1 || options.yaw_starts > 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: yaw_starts must be 1..64");
   if (target_cloud.size() < 64) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "SolveGoalPose: the target cloud has < 64 points");
-  // The object stands on the floor: its lowest point is the floor of E_f and E_k.
-  float floor = std::numeric_limits<float>::infinity();
-  for (const math::Vec3& p : target_cloud) floor = std::min(floor, p.y());
   SeatRegion seat;
   ROAM_RETURN_IF_ERROR(BuildSeatRegion(target_cloud, &seat));
   const math::Vec3 snap = seat.snap;
   const float target_yaw = seat.yaw;
+  const float floor = seat.floor;  // the object stands on the floor of E_f and E_k
 
   GoalOptions floored = options;
   for (SpdStage& stage : floored.schedule.stages) stage.weights.floor_height = floor;
@@ -124,9 +117,7 @@ Status SolveGoalPose(const ndf::NdfModel& model, std::span<const PreparedReferen
   auto faces_away = [&](int t) {
     const PreparedReference& ref = *references[t / starts];
     if (!seat.has_front || !ref.priors.faces_front) return false;
-    const std::array<math::Vec3, kCanonicalJointCount> p = SpdPoseJointPositions(StartPose(ref, snap, yaw_of(t)));
-    const math::Vec3 d = p[kLeftUpLeg] - p[kRightUpLeg];
-    return -d.z() * seat.front.x() + d.x() * seat.front.z() < 0.0f;  // ((L − R) × up) · front
+    return PelvisForward(SpdPoseJointPositions(StartPose(ref, snap, yaw_of(t)))).dot(seat.front) < 0.0f;
   };
   auto screen = [&](SpdEnergy* e, int first_trial, int step) {
     int prepared_for = -1;  // Prepare allocates: once per pair, not per trial

@@ -299,10 +299,12 @@ Status BuildSeatRegion(std::span<const math::Vec3> cloud, SeatRegion* out) {
     centre += p, floor = std::min(floor, p.y());
   }
   centre /= static_cast<float>(cloud.size());
-  SeatRegion best;
-  best.origin = math::Vec3(centre.x(), 0.0f, centre.z());
-  best.yaw = PrincipalYaw(cloud);
-  best.snap = centre;
+  SeatRegion frame;  // what every candidate shares: the grid frame, the floor; no surface yet
+  frame.origin = math::Vec3(centre.x(), 0.0f, centre.z());
+  frame.yaw = PrincipalYaw(cloud);
+  frame.snap = centre;
+  frame.floor = floor;
+  SeatRegion best = frame;
   const std::vector<float> reach = LinkReach(cloud);
   const std::vector<size_t> exposed = ExposedPoints(cloud, reach, floor);
   // The lowest surface wide enough to sit on (its deepest point 8 cm or more from the edge):
@@ -311,10 +313,9 @@ Status BuildSeatRegion(std::span<const math::Vec3> cloud, SeatRegion* out) {
   std::vector<size_t> chosen;
   float chosen_height = std::numeric_limits<float>::infinity();
   for (const std::vector<size_t>& members : Surfaces(cloud, reach, exposed)) {
-    SeatRegion region;
-    region.origin = best.origin, region.yaw = best.yaw;
+    SeatRegion region = frame;
     Rasterise(cloud, reach, members, &region);
-      if (region.empty()) continue;
+    if (region.empty()) continue;
     float height = 0.0f;
     for (size_t i : members) height += cloud[i].y();
     height /= static_cast<float>(members.size());

@@ -26,6 +26,7 @@ struct SeatRegion {
     float u, v;
   };
   math::Vec3 snap = math::Vec3::Zero();    // the paper's hip-snap point: near the surface's middle, on it
+  float floor = 0.0f;                      // the cloud's lowest point: the object stands on it
   math::Vec3 origin = math::Vec3::Zero();  // the grid frame: the cloud's centroid (y = 0) ...
   float yaw = 0.0f;                        // ... and its principal axis
   float cell = 0.02f;                      // metres

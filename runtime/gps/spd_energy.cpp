@@ -94,6 +94,14 @@ Clip SpdPoseClip(const SpdPose& pose) {
   return clip;
 }
 
+math::Vec3 PelvisForward(std::span<const math::Vec3> p) {
+  math::Vec3 f = (p[kLeftUpLeg] - p[kRightUpLeg]).cross(math::Vec3::UnitY());
+  f.y() = 0.0f;
+  return f.norm() > 0 ? math::Vec3(f.normalized()) : math::Vec3::UnitZ();
+}
+
+float TorsoUp(std::span<const math::Vec3> p) { return (p[kNeck] - p[kHips]).normalized().y(); }
+
 int SoleJoint(std::span<const math::Vec3> p, int side) {
   const int ankle = side == 0 ? kLeftFoot : kRightFoot;
   const int toe = side == 0 ? kLeftToeBase : kRightToeBase;

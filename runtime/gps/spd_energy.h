@@ -21,6 +21,11 @@ inline constexpr float kPlantedFootHeight = 0.05f;
 
 // The lowest sole point of a foot (toe base, or ankle − ankle height): which joint and its height.
 int SoleJoint(std::span<const math::Vec3> positions, int foot_side);  // 0 left, 1 right
+// Pelvis forward, (left hip − right hip) × up, horizontal and normalised (+Z if degenerate):
+// the facing E_o, the solver's start pruning and the goal-pose judge all measure.
+math::Vec3 PelvisForward(std::span<const math::Vec3> positions);
+// The vertical part of the hips→neck direction (1 upright, 0 lying): what E_u bounds.
+float TorsoUp(std::span<const math::Vec3> positions);
 
 // A canonical-skeleton pose as the optimiser sees it: world root translation and one local
 // rotation vector per joint (q_j = Exp(θ_j); joint 0's is the root orientation).

@@ -73,12 +73,6 @@ std::vector<Vec3> SkeletonCheckPoints(std::span<const Vec3> p) {
   return out;
 }
 
-Vec3 PelvisForward(std::span<const Vec3> p) {
-  Vec3 f = (p[kLeftUpLeg] - p[kRightUpLeg]).cross(Vec3::UnitY());
-  f.y() = 0.0f;
-  return f.norm() > 0 ? Vec3(f.normalized()) : Vec3::UnitZ();
-}
-
 Status GoalPoseJudge::Create(const TriangleMesh& seat, const Vec3& front, float floor, std::unique_ptr<GoalPoseJudge>* out) {
   std::unique_ptr<GoalPoseJudge> judge(new GoalPoseJudge());
   ROAM_RETURN_IF_ERROR(WindingNumberTree::Build(seat, 2.0f, &judge->winding_));
@@ -105,8 +99,8 @@ GoalPoseMetrics GoalPoseJudge::Measure(const gps::SpdPose& pose) const {
   }
   m.lowest_foot = std::min({p[kLeftToeBase].y(), p[kRightToeBase].y(), p[kLeftFoot].y() - kCanonicalAnkleHeight,
                             p[kRightFoot].y() - kCanonicalAnkleHeight}) - floor_;
-  m.facing_cos = PelvisForward(p).dot(front_);
-  m.torso_up = (p[kNeck] - p[kHips]).normalized().y();
+  m.facing_cos = gps::PelvisForward(p).dot(front_);
+  m.torso_up = gps::TorsoUp(p);
   return m;
 }
 

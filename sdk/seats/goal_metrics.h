@@ -24,8 +24,6 @@ struct GoalPoseMetrics {
 // head and hands (fingertips may rest on a surface), and the midpoint of every bone.
 std::vector<math::Vec3> SkeletonCheckPoints(std::span<const math::Vec3> joint_positions);
 std::vector<math::Vec3> JointPositions(const gps::SpdPose& pose);
-// Pelvis forward (left hip − right hip) × up, horizontal and normalised.
-math::Vec3 PelvisForward(std::span<const math::Vec3> joint_positions);
 
 class GoalPoseJudge {
  public:

@@ -224,7 +224,7 @@ int main(int argc, char** argv) {
       gps::SeatRegion region;
       gps::BuildSeatRegion(cloud.points, &region);
       std::printf("   seat surface: snap height %.3f m above the floor, %d points, %.2f x %.2f m grid, deepest %.3f m, front %s (cos to the true front %.2f)\n",
-                  region.snap.y() - cloud.points[0].y() + (cloud.points[0].y() - [&] { float f = 1e9f; for (const Vec3& p : cloud.points) f = std::min(f, p.y()); return f; }()),
+                  region.snap.y() - region.floor,
                   region.points, region.columns * region.cell, region.rows * region.cell, region.deepest,
                   region.has_front ? "found" : "none", region.front.dot(front));
     }
