@@ -142,7 +142,8 @@ void Rasterise(std::span<const math::Vec3> cloud, std::span<const float> reach, 
   const int rows = static_cast<int>(std::ceil((vmax + pad) / cell)) - kv + 1;
   const float u0 = ku * cell, v0 = kv * cell;
   const int cells = columns * rows;
-  auto centre = [&](int i) { return Uv{u0 + (i % columns) * cell, v0 + (i / columns) * cell}; };
+  region->cell = cell, region->columns = columns, region->rows = rows, region->u0 = u0, region->v0 = v0;
+  auto centre = [&](int i) { return region->CellCentre(i); };
   std::vector<char> dilated(cells, 0), inside(cells, 0);
   for (size_t k = 0; k < points.size(); ++k) {
     const int window = static_cast<int>(std::ceil(radii[k] / cell));
@@ -203,7 +204,6 @@ void Rasterise(std::span<const math::Vec3> cloud, std::span<const float> reach, 
   }
   for (int i = 0; i < cells; ++i) inside[i] = !open[i];
   const std::vector<Uv> outer = boundary(inside, 0), inner = boundary(inside, 1);
-  region->cell = cell, region->columns = columns, region->rows = rows, region->u0 = u0, region->v0 = v0;
   region->depth.assign(cells, 0.0f);
   region->deepest = 0.0f;
   for (int i = 0; i < cells; ++i) {
@@ -219,7 +219,7 @@ void Rasterise(std::span<const math::Vec3> cloud, std::span<const float> reach, 
 // mean of the surface points within 10 cm of it.
 math::Vec3 SnapPoint(std::span<const math::Vec3> cloud, std::span<const size_t> members, const SeatRegion& region) {
   const int cells = region.columns * region.rows;
-  auto centre = [&](int i) { return Uv{region.u0 + (i % region.columns) * region.cell, region.v0 + (i / region.columns) * region.cell}; };
+  auto centre = [&](int i) { return region.CellCentre(i); };
   Uv snap{0, 0};
   float weight = 0.0f;
   for (int i = 0; i < cells; ++i) {
@@ -337,6 +337,8 @@ SeatRegion::Uv2 SeatRegion::Local(const math::Vec3& p) const {
   const float dx = p.x() - origin.x(), dz = p.z() - origin.z();
   return {c * dx - s * dz, s * dx + c * dz};
 }
+
+SeatRegion::Uv2 SeatRegion::CellCentre(int i) const { return {u0 + (i % columns) * cell, v0 + (i / columns) * cell}; }
 
 math::Vec3 SeatRegion::ToWorld(float u, float v) const {
   const float c = std::cos(yaw), s = std::sin(yaw);

@@ -48,6 +48,7 @@ struct SeatRegion {
   float Depth(const math::Vec3& p, math::Vec3* gradient = nullptr) const;
   Uv2 Local(const math::Vec3& p) const;   // world -> grid frame (horizontal)
   math::Vec3 ToWorld(float u, float v) const;  // grid frame -> world, y = 0
+  Uv2 CellCentre(int i) const;                 // of cell i (row-major), in the grid frame
 };
 
 // The snap point of BuildSeatRegion (the cloud's centroid if it finds no surface).
