@@ -1,6 +1,6 @@
 # roam_runtime: the internal static library (everything but the C ABI glue).
 # roam: the shared library hosts link; it exports only the functions of plugin_api/roam.h.
-set(ROAM_RUNTIME_DIRS common math skeleton motion io geometry retarget ik ndf gps lnsm bundle)
+set(ROAM_RUNTIME_DIRS common math skeleton motion io geometry retarget ik ndf gps lnsm control bundle)
 set(runtime_sources)
 foreach(dir IN LISTS ROAM_RUNTIME_DIRS)
   file(GLOB dir_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
