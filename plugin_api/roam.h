@@ -48,7 +48,7 @@ extern "C" {
 #define ROAM_VERSION_MAJOR(v) ((uint32_t)(v) >> 22)
 #define ROAM_VERSION_MINOR(v) (((uint32_t)(v) >> 12) & 0x3FFu)
 #define ROAM_VERSION_PATCH(v) ((uint32_t)(v) & 0xFFFu)
-#define ROAM_ABI_VERSION ROAM_MAKE_VERSION(0, 2, 0)
+#define ROAM_ABI_VERSION ROAM_MAKE_VERSION(0, 3, 0)
 
 /* The library's own version (ROAM_ABI_VERSION of the header it was built from). Any thread. */
 ROAM_API uint32_t roam_get_version(void);
@@ -124,6 +124,7 @@ typedef struct roam_context_desc {
   uint32_t max_pending_goals;   /* queued + running goal requests; 0: default 64 */
   uint32_t max_goal_tickets;    /* tickets not yet released (pending or finished); 0: 256 */
   uint32_t max_objects;         /* 0: default 64 */
+  uint32_t max_characters;      /* animated characters alive at once; 0: default 64, at most 1024 */
 } roam_context_desc;
 
 static inline roam_context_desc roam_context_desc_default(void) {
@@ -146,6 +147,7 @@ ROAM_API const char* roam_context_last_error(const roam_context* context);
 /* ---- canonical skeleton -------------------------------------------------------------- */
 #define ROAM_MAX_JOINTS 64
 #define ROAM_NAME_CAPACITY 32
+#define ROAM_CANONICAL_JOINT_COUNT 27  /* joints of the canonical skeleton */
 
 typedef struct roam_skeleton_info {
   uint32_t struct_size;
@@ -254,6 +256,26 @@ static inline roam_export_desc roam_export_desc_default(void) {
 /* Writes the clip as glTF 2.0 (joint nodes with TRS animation channels plus one capsule
  * mesh per bone) or as BVH on the canonical skeleton. The context's thread. */
 ROAM_API roam_result roam_clip_export(roam_context* context, roam_clip clip, const roam_export_desc* desc);
+/* A clip from poses the host recorded (say a character's frames from roam_character_get_pose),
+ * so it can be exported like any loaded clip. Canonical skeleton. */
+typedef struct roam_clip_frames_desc {
+  uint32_t struct_size;
+  uint32_t frame_count;               /* >= 1 */
+  float fps;                          /* > 0 */
+  const float* root_translations;     /* frame_count * 3, metres */
+  const float* local_rotations;       /* frame_count * ROAM_CANONICAL_JOINT_COUNT * 4 (x, y, z, w) */
+} roam_clip_frames_desc;
+
+static inline roam_clip_frames_desc roam_clip_frames_desc_default(void) {
+  roam_clip_frames_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_clip_frames_desc);
+  return desc;
+}
+
+/* ROAM_ERROR_INVALID_ARGUMENT for NULL arrays, no frames, a bad fps or non-finite values. The
+ * context's thread. */
+ROAM_API roam_result roam_clip_create(roam_context* context, const roam_clip_frames_desc* desc, roam_clip* out_clip);
+
 /* Frees the clip; a stale or zero handle returns ROAM_ERROR_INVALID_HANDLE. */
 ROAM_API roam_result roam_clip_destroy(roam_context* context, roam_clip clip);
 
@@ -312,7 +334,6 @@ typedef struct roam_goal_reference { uint32_t id; } roam_goal_reference;
 typedef struct roam_goal_ticket { uint32_t id; } roam_goal_ticket;
 
 #define ROAM_MAX_GOAL_STAGES 8
-#define ROAM_CANONICAL_JOINT_COUNT 27
 
 /* A host's own reference pair: a pose (canonical skeleton) on an object. Goals for the same
  * action and category then use it instead of the built-in pair (the newest one wins; with
@@ -413,6 +434,132 @@ ROAM_API roam_result roam_pump(roam_context* context, uint32_t max_callbacks, ui
  * or GLB, the format chosen as for roam_clip_export. The context's thread. */
 ROAM_API roam_result roam_goal_export(roam_context* context, const roam_goal_result* result, roam_object object,
                                       const roam_export_desc* desc);
+
+
+/* ---- characters (the animation runtime: l-NSM, blending, foot IK; docs/animation.md) ---- */
+typedef struct roam_character { uint32_t id; } roam_character;
+
+typedef enum roam_character_event_type {
+  ROAM_EVENT_REACHED_APPROACH = 1,   /* arrived at the walking target in front of the goal */
+  ROAM_EVENT_SEATED = 2,             /* the sitting goal pose is reached */
+  ROAM_EVENT_LYING = 3,              /* the lying goal pose is reached */
+  ROAM_EVENT_STOOD_UP = 4            /* standing again after roam_character_stand_up */
+} roam_character_event_type;
+
+/* Called from roam_step() on the stepping thread; `pose` is valid during the call only. */
+typedef void (*roam_character_pose_callback)(roam_character character, const roam_pose* pose, void* user_data);
+typedef void (*roam_character_event_callback)(roam_character character, roam_character_event_type type,
+                                              uint64_t frame, void* user_data);
+
+typedef struct roam_character_desc {
+  uint32_t struct_size;
+  float position[3];            /* start, on the floor (y ignored) */
+  float yaw;                    /* start facing, radians about +Y (0: facing +Z) */
+  roam_character_pose_callback pose_callback;    /* optional: once per roam_step */
+  roam_character_event_callback event_callback;  /* optional */
+  void* user_data;
+} roam_character_desc;
+
+static inline roam_character_desc roam_character_desc_default(void) {
+  roam_character_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_character_desc);
+  return desc;
+}
+
+/* Low-level control: the host steers. Replaces any high-level interaction in progress. */
+typedef struct roam_character_control {
+  uint32_t struct_size;
+  float move_direction[3];      /* world xz (y ignored); normalised inside; zero: stand */
+  float speed;                  /* m/s, 0 .. 3 */
+  float facing[3];              /* world xz; zero: keep the current facing */
+  roam_action action;           /* 0: walk/idle by speed; SIT / LIE use the goal set by
+                                   roam_character_set_goal */
+} roam_character_control;
+
+static inline roam_character_control roam_character_control_default(void) {
+  roam_character_control control = ROAM_ZERO_INIT;
+  control.struct_size = (uint32_t)sizeof(roam_character_control);
+  return control;
+}
+
+/* A host occupancy grid on the floor for walking around furniture: cell (i, k) covers
+ * x in [origin_x + i*cell_size, +cell_size), z likewise; nonzero = blocked. */
+typedef struct roam_occupancy_map {
+  float origin_x, origin_z;
+  float cell_size;              /* metres, > 0 */
+  uint32_t width, depth;        /* cells along x and z, each 1 .. 1024 */
+  const uint8_t* cells;         /* width * depth, row k = z index */
+} roam_occupancy_map;
+
+/* High level: walk to the goal's approach point, turn, sit or lie on it. */
+typedef struct roam_interact_desc {
+  uint32_t struct_size;
+  const roam_goal_result* goal;      /* a finished goal (status ROAM_OK) */
+  roam_object object;                /* optional: decides the side to approach a lying goal from */
+  const roam_occupancy_map* map;     /* optional: the walk avoids blocked cells (grid A*) */
+} roam_interact_desc;
+
+static inline roam_interact_desc roam_interact_desc_default(void) {
+  roam_interact_desc desc = ROAM_ZERO_INIT;
+  desc.struct_size = (uint32_t)sizeof(roam_interact_desc);
+  return desc;
+}
+
+/* What a character is doing now. */
+typedef enum roam_character_mode {
+  ROAM_CHARACTER_CONTROLLED = 0,     /* low level, or idle */
+  ROAM_CHARACTER_APPROACHING = 1,
+  ROAM_CHARACTER_TURNING = 2,
+  ROAM_CHARACTER_SETTLING = 3,       /* sitting / lying down */
+  ROAM_CHARACTER_HOLDING = 4,        /* seated or lying */
+  ROAM_CHARACTER_STANDING_UP = 5
+} roam_character_mode;
+
+typedef struct roam_character_state {
+  uint32_t struct_size;
+  roam_character_mode mode;
+  uint64_t frame;                    /* network frames stepped */
+  float root_position[3];            /* on the floor under the hips */
+  float root_yaw;
+  float hips[3];
+  float foot_contacts[2];            /* left, right: the network's contact probability */
+  float blend_weight;                /* bidirectional blending weight w (0 without a goal) */
+  float goal_distance;               /* mean joint distance to the goal pose (m) */
+  float action_values[4];            /* idle, walk, sit, lie */
+} roam_character_state;
+
+static inline roam_character_state roam_character_state_default(void) {
+  roam_character_state state = ROAM_ZERO_INIT;
+  state.struct_size = (uint32_t)sizeof(roam_character_state);
+  return state;
+}
+
+/* Creates a character standing at desc->position. ROAM_ERROR_UNSUPPORTED when the bundle has
+ * no motion network, ROAM_ERROR_CAPACITY when max_characters are alive. The context's thread. */
+ROAM_API roam_result roam_character_create(roam_context* context, const roam_character_desc* desc,
+                                           roam_character* out_character);
+ROAM_API roam_result roam_character_destroy(roam_context* context, roam_character character);
+/* The context's thread, for these five: */
+ROAM_API roam_result roam_character_set_control(roam_context* context, roam_character character,
+                                                const roam_character_control* control);
+/* The goal pose a SIT / LIE control blends toward; NULL clears it. */
+ROAM_API roam_result roam_character_set_goal(roam_context* context, roam_character character,
+                                             const roam_goal_result* goal);
+ROAM_API roam_result roam_character_interact(roam_context* context, roam_character character,
+                                             const roam_interact_desc* desc);
+/* Leaves a seat (only while settling or holding; ROAM_ERROR_INVALID_ARGUMENT otherwise). */
+ROAM_API roam_result roam_character_stand_up(roam_context* context, roam_character character);
+ROAM_API roam_result roam_character_get_state(roam_context* context, roam_character character,
+                                              roam_character_state* out_state);
+
+/* Advances every character by dt seconds (0 < dt <= 1): the network runs at
+ * ROAM_RUNTIME_FPS, as many frames as the accumulated time holds (at most 8 per call, the
+ * rest is dropped), and poses in between are interpolated. Pose callbacks fire once per
+ * character per call, event callbacks as events happen. No heap allocation after the first
+ * call. The context's thread. */
+ROAM_API roam_result roam_step(roam_context* context, float dt);
+/* The character's pose at the time of the last roam_step (interpolated), canonical skeleton. */
+ROAM_API roam_result roam_character_get_pose(roam_context* context, roam_character character, roam_pose* out_pose);
 
 #ifdef __cplusplus
 } /* extern "C" */

@@ -28,7 +28,7 @@ doctest_discover_tests(roam_tests)
 
 # ABI tests go through the shared library only, like a host; one file is compiled as C99.
 file(GLOB abi_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/abi/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/abi/*.c)
-list(APPEND abi_sources ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp)
+list(APPEND abi_sources ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/unit/allocation_counter.cpp)
 add_executable(roam_abi_tests ${abi_sources})
 target_link_libraries(roam_abi_tests PRIVATE roam doctest::doctest)
 target_include_directories(roam_abi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)

@@ -93,6 +93,48 @@ ROAM_API roam_result roam_clip_load(roam_context* ctx, const roam_clip_desc* des
   });
 }
 
+ROAM_API roam_result roam_clip_create(roam_context* ctx, const roam_clip_frames_desc* desc, roam_clip* out_clip) {
+  return Guarded(ctx, "roam_clip_create", [&]() -> roam_result {
+    if (roam_result r = roam::capi::CheckStruct(ctx, desc, desc ? desc->struct_size : 0, sizeof(roam_clip_frames_desc), "desc"); r)
+      return r;
+    if (out_clip == nullptr) return roam::capi::Invalid(ctx, "roam_clip_create: out_clip is NULL");
+    out_clip->id = 0;
+    if (desc->frame_count < 1 || !(desc->fps > 0.0f) || !std::isfinite(desc->fps) || desc->root_translations == nullptr ||
+        desc->local_rotations == nullptr)
+      return roam::capi::Invalid(ctx, "roam_clip_create: needs frame_count >= 1, fps > 0 and both arrays");
+    const uint32_t n = desc->frame_count, joints = roam::kCanonicalJointCount;
+    StoredClip stored(&ctx->memory);
+    stored.fps = desc->fps;
+    stored.frame_count = n;
+    stored.root_translations.resize(n);
+    stored.local_rotations.resize(static_cast<size_t>(n) * joints);
+    for (uint32_t f = 0; f < n; ++f) {
+      const float* t = desc->root_translations + 3 * f;
+      if (!std::isfinite(t[0] + t[1] + t[2])) return roam::capi::Invalid(ctx, "roam_clip_create: a root translation is not finite");
+      stored.root_translations[f] = roam::math::Vec3(t[0], t[1], t[2]);
+      for (uint32_t j = 0; j < joints; ++j) {
+        const float* q = desc->local_rotations + 4 * (static_cast<size_t>(f) * joints + j);
+        const roam::math::Quat r(q[3], q[0], q[1], q[2]);
+        if (!std::isfinite(q[0] + q[1] + q[2] + q[3]) || !(r.norm() > 1e-6f))
+          return roam::capi::Invalid(ctx, "roam_clip_create: a rotation is not a finite non-zero quaternion");
+        stored.local_rotations[static_cast<size_t>(f) * joints + j] = r.normalized();
+      }
+    }
+    stored.info = roam_clip_info_default();
+    stored.info.frame_count = n;
+    stored.info.fps = stored.fps;
+    stored.info.duration_seconds = (n - 1) / stored.fps;
+    stored.info.source_joint_count = joints;
+    stored.info.mapped_joint_count = joints;
+    stored.info.source_fps = stored.fps;
+    stored.info.source_scale = 1.0f;
+    const uint32_t id = ctx->clips.Insert(std::move(stored));
+    if (id == 0) return ctx->Fail(ROAM_ERROR_CAPACITY, ROAM_LOG_ITEM_GENERIC, "roam_clip_create: every clip slot is in use (max_clips)");
+    out_clip->id = id;
+    return ROAM_OK;
+  });
+}
+
 ROAM_API roam_result roam_clip_get_info(roam_context* ctx, roam_clip clip, roam_clip_info* out_info) {
   return Guarded(ctx, "roam_clip_get_info", [&]() -> roam_result {
     if (roam_result r = roam::capi::CheckStruct(ctx, out_info, out_info ? out_info->struct_size : 0, sizeof(roam_clip_info), "out_info"); r)

@@ -33,6 +33,20 @@ roam_result CheckStruct(roam_context* ctx, const void* ptr, uint32_t struct_size
   return ROAM_OK;
 }
 
+roam_result Invalid(roam_context* ctx, const std::string& message) {
+  return ctx->Fail(ROAM_ERROR_INVALID_ARGUMENT, ROAM_LOG_ITEM_INVALID_ARGUMENT, message);
+}
+
+roam_result StaleHandle(roam_context* ctx, const char* what, uint32_t id) {
+  return ctx->Fail(ROAM_ERROR_INVALID_HANDLE, ROAM_LOG_ITEM_STALE_HANDLE,
+                   std::string(what) + " handle " + std::to_string(id) + " is zero, destroyed or from another context");
+}
+
+roam_result NoModels(roam_context* ctx, const char* function) {
+  return ctx->Fail(ROAM_ERROR_UNSUPPORTED, ROAM_LOG_ITEM_GENERIC,
+                   std::string(function) + ": the context has no model bundle (set roam_context_desc.bundle_path)");
+}
+
 }  // namespace roam::capi
 
 namespace {
@@ -41,6 +55,8 @@ constexpr uint32_t kDefaultMaxObjects = 64;
 constexpr uint32_t kMaxReferences = 64;
 constexpr uint32_t kMaxWorkerThreads = 64;
 constexpr uint32_t kMaxHandleSlots = 0xFFFF;
+constexpr uint32_t kDefaultMaxCharacters = 64;
+constexpr uint32_t kMaxCharacters = 1024;
 
 void LogWith(const roam_logger& logger, roam_log_level level, roam_log_item item, const char* message) {
   if (logger.func) logger.func(level, item, message, logger.user_data);
@@ -56,7 +72,8 @@ roam_context::roam_context(const roam_context_desc& desc)
       references(kMaxReferences, &memory),
       worker_threads(desc.worker_threads ? desc.worker_threads : 1),
       max_pending_goals(desc.max_pending_goals ? desc.max_pending_goals : 64),
-      max_goal_tickets(desc.max_goal_tickets ? desc.max_goal_tickets : 256) {}
+      max_goal_tickets(desc.max_goal_tickets ? desc.max_goal_tickets : 256),
+      characters(desc.max_characters ? desc.max_characters : kDefaultMaxCharacters, &memory) {}
 
 roam_result roam_context::Fail(roam_result code, roam_log_item item, const std::string& message) {
   last_error.assign(message.begin(), message.end());
@@ -123,6 +140,9 @@ ROAM_API roam_result roam_context_create(const roam_context_desc* desc, roam_con
   }
   if (desc->max_clips > kMaxHandleSlots || desc->max_objects > kMaxHandleSlots || desc->max_goal_tickets > kMaxHandleSlots) {
     return reject(ROAM_ERROR_INVALID_ARGUMENT, "max_clips, max_objects and max_goal_tickets must be at most " + std::to_string(kMaxHandleSlots));
+  }
+  if (desc->max_characters > kMaxCharacters) {
+    return reject(ROAM_ERROR_INVALID_ARGUMENT, "max_characters is above " + std::to_string(kMaxCharacters));
   }
   if (desc->worker_threads > kMaxWorkerThreads) {
     return reject(ROAM_ERROR_INVALID_ARGUMENT, "worker_threads is above " + std::to_string(kMaxWorkerThreads));

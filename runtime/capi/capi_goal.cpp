@@ -20,21 +20,6 @@ using math::Vec3;
 
 constexpr uint32_t kDefaultSampleCount = 2000;
 
-roam_result Invalid(roam_context* ctx, const std::string& message) {
-  return ctx->Fail(ROAM_ERROR_INVALID_ARGUMENT, ROAM_LOG_ITEM_INVALID_ARGUMENT, message);
-}
-
-roam_result StaleHandle(roam_context* ctx, const char* what, uint32_t id) {
-  return ctx->Fail(ROAM_ERROR_INVALID_HANDLE, ROAM_LOG_ITEM_STALE_HANDLE,
-                   std::string(what) + " handle " + std::to_string(id) + " is zero, destroyed or from another context");
-}
-
-roam_result NoModels(roam_context* ctx, const char* function) {
-  return ctx->Fail(ROAM_ERROR_UNSUPPORTED, ROAM_LOG_ITEM_GENERIC,
-                   std::string(function) + ": the context has no model bundle (set roam_context_desc.bundle_path)");
-}
-
-
 // The candidate pairs of a request: for a category, its newest pair (else the action's
 // newest); for ROAM_SEAT_ANY, the newest pair of every category of the action.
 std::vector<std::shared_ptr<const StoredReference>> PickReferences(roam_context* ctx, roam_action action, roam_seat_category category) {
@@ -150,6 +135,12 @@ Status LoadContextModels(roam_context* ctx, const char* bundle_path) {
     }
   }
   ctx->goals = std::make_unique<GoalService>(ctx->ndf.get(), ctx->worker_threads, ctx->max_pending_goals, ctx->max_goal_tickets);
+  if (const bundle::ModelData* lnsm_data = bundle.FindModelByKind("lnsm")) {
+    auto animation = std::make_unique<Animation>();
+    ROAM_RETURN_IF_ERROR(lnsm::LoadLnsmModel(*lnsm_data, &animation->model));
+    ROAM_RETURN_IF_ERROR(PrepareAnimation(ctx->characters.Capacity(), animation.get()));
+    ctx->animation = std::move(animation);
+  }
   return Status::Ok();
 }
 

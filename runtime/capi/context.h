@@ -8,6 +8,8 @@
 
 #include "capi/goal_service.h"
 #include "capi/handle_pool.h"
+#include "control/character_step.h"
+#include "control/interaction.h"
 #include "common/status.h"
 #include "motion/clip.h"
 #include "roam.h"
@@ -36,6 +38,32 @@ struct StoredClip {
   std::pmr::vector<math::Quat> local_rotations;  // frame-major, canonical joints
 };
 
+// An animated character as the context stores it: the runtime state, the high-level
+// interaction, the pose the host sees (interpolated between the last two network frames)
+// and the host's callbacks. Fixed size: stepping never allocates.
+struct StoredCharacter {
+  control::CharacterState state;
+  control::Interaction interaction;
+  bool interacting = false;
+  std::array<math::Vec3, kCanonicalJointCount> previous_positions{}, shown_positions{};
+  std::array<math::Quat, kCanonicalJointCount> previous_rotations{}, shown_rotations{};
+  std::array<float, kCanonicalJointCount * 4> pose_rotations{};  // the callback's roam_pose buffers
+  std::array<float, kCanonicalJointCount * 3> pose_positions{};
+  roam_character_pose_callback pose_callback = nullptr;
+  roam_character_event_callback event_callback = nullptr;
+  void* user_data = nullptr;
+  uint32_t id = 0;
+};
+
+// The animation side: the motion network and what stepping every character needs.
+struct Animation {
+  lnsm::LnsmModel model;
+  control::CharacterStepBuffers buffers;
+  std::vector<control::CharacterState*> batch;  // capacity max_characters, filled per frame
+  std::vector<StoredCharacter*> batch_owners;
+  float accumulator = 0.0f;                     // seconds not yet stepped
+};
+
 }  // namespace roam::capi
 
 struct roam_context {
@@ -55,6 +83,8 @@ struct roam_context {
   roam::capi::HandlePool<std::shared_ptr<const roam::capi::StoredReference>> references;
   std::vector<uint32_t> reference_order;  // ids, oldest first; the newest match wins
   uint32_t worker_threads = 1, max_pending_goals = 64, max_goal_tickets = 256;
+  roam::capi::HandlePool<roam::capi::StoredCharacter> characters;
+  std::unique_ptr<roam::capi::Animation> animation;  // empty when the bundle has no l-NSM
   std::unique_ptr<roam::capi::GoalService> goals;  // last: destroyed first, joining its workers
 
   // Records the error text, logs it, and returns its code: `return ctx->Fail(...)`.
@@ -66,6 +96,14 @@ struct roam_context {
 namespace roam::capi {
 // Checks a desc/out struct pointer and its struct_size; on failure records the error.
 roam_result CheckStruct(roam_context* ctx, const void* ptr, uint32_t struct_size, size_t expected, const char* what);
+
+// Error helpers shared by the ABI files: record the message and return the code.
+roam_result Invalid(roam_context* ctx, const std::string& message);
+roam_result StaleHandle(roam_context* ctx, const char* what, uint32_t id);
+roam_result NoModels(roam_context* ctx, const char* function);
+
+// Sizes the step buffers for `max_characters` (with the model already loaded).
+Status PrepareAnimation(uint32_t max_characters, Animation* animation);
 
 // Reads the bundle named by the desc into the context (NDF model, built-in pairs) and
 // starts the goal service. Called once by roam_context_create.

@@ -27,6 +27,8 @@ FutureKeys InverseFuture(const lnsm::RootFrame& goal_root, std::span<const float
   return keys;
 }
 
+constexpr float kStandingSlack = 0.06f;  // m the hips may rise above their rest height
+
 float WrapAngle(float a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // Turns (about the root) and moves the pose toward the control; `strength` scales both.
@@ -81,6 +83,14 @@ bool Advance(const lnsm::DecodedOutput& out, std::span<const float> output, cons
   PoseFitJob fit{target, axes, s->rotations, s->positions};
   if (!fit.Run()) return false;
   Steer(settings, s->control, 1.0f - w, s->positions, s->rotations);
+  // Grounding: no body stands taller than the skeleton's straight legs allow. Far outside its
+  // data (fast random control) the network can drift the whole body upward; this caps the
+  // hips there. Off while a goal is set (sitting and lying lift the body onto furniture).
+  const float tallest = CanonicalSkeleton().rest_offsets[kHips].y() + kStandingSlack;
+  if (!goal.Active() && s->positions[kHips].y() > tallest) {
+    const float down = s->positions[kHips].y() - tallest;
+    for (Vec3& p : s->positions) p.y() -= down;
+  }
   if (settings.foot_ik) {
     FootContactIkJob ik;
     ik.contacts = out.contacts;

@@ -23,7 +23,6 @@ bool RayHits(const Vec3& origin, const Vec3& dir, float length, float radius, st
 
 constexpr float kWalkSpeed = 1.1f;       // m/s
 constexpr float kArriveRadius = 0.25f;   // m: the approach point counts as reached
-constexpr float kTurnStart = 1.2f;       // m before the approach point: start turning
 constexpr float kFacingTolerance = 0.87f;  // cos 30°: turned enough to settle
 
 }  // namespace
@@ -83,11 +82,9 @@ uint32_t UpdateInteraction(Interaction* in, CharacterState* s) {
       c.speed = kWalkSpeed;
       c.has_target = last;
       c.target = in->approach;
-      // Face the way over most of the path; over the last metre turn to the approach facing
-      // while still walking (the data's walk-turns and back/side steps), which the network
-      // does far better than a half turn on the spot.
-      const float turn = last ? std::clamp((kTurnStart - remaining) / (kTurnStart - kArriveRadius), 0.0f, 1.0f) : 0.0f;
-      c.facing = TurnToward(c.move_direction, in->approach_facing, turn);
+      // Walk facing the way and turn on the spot at the end: walking backward or sideways
+      // into place (turning while walking) made the network wander.
+      c.facing = c.move_direction;
       if (last && remaining < kArriveRadius) in->phase = InteractionPhase::kTurn;
       break;
     }

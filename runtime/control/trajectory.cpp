@@ -57,7 +57,8 @@ lnsm::TrajectoryKey LerpKey(const lnsm::TrajectoryKey& a, const lnsm::Trajectory
 
 FutureKeys DesiredFuture(const lnsm::RootFrame& root,
                          const Control& control, const Goal& goal) {
-  const Vec3 move = FlatUnit(control.move_direction, Vec3::Zero()) * std::max(0.0f, control.speed);
+  const float speed = std::clamp(control.speed, 0.0f, kMaxTrajectorySpeed);
+  const Vec3 move = FlatUnit(control.move_direction, Vec3::Zero()) * speed;
   const Vec3 facing_now = root.Facing();
   const Vec3 facing = FlatUnit(control.facing, facing_now);
   const lnsm::ActionValues target = TargetActions(control, goal, root);
@@ -68,8 +69,8 @@ FutureKeys DesiredFuture(const lnsm::RootFrame& root,
     if (control.has_target) {
       const Vec3 to(control.target.x() - root.position.x(), 0.0f, control.target.z() - root.position.z());
       // Arrive: never faster than a stop at kArrivalDeceleration allows, never past it.
-      const float speed = std::min(std::max(0.0f, control.speed), std::sqrt(2.0f * kArrivalDeceleration * to.norm()));
-      const float reach = std::min(to.norm(), speed * seconds);
+      const float arrive = std::min(speed, std::sqrt(2.0f * kArrivalDeceleration * to.norm()));
+      const float reach = std::min(to.norm(), arrive * seconds);
       keys[k].position = root.position + (to.norm() > 1e-6f ? Vec3(to.normalized() * reach) : Vec3::Zero());
     } else {
       keys[k].position = root.position + move * seconds;

@@ -22,6 +22,8 @@ bool WantsToMove(const Control& control, const lnsm::RootFrame& root);
 lnsm::ActionValues TargetActions(const Control& control, const Goal& goal, const lnsm::RootFrame& root);
 
 inline constexpr float kArrivalDeceleration = 0.8f;  // m/s^2, how a target is approached
+// The motion data walks at up to ~1.8 m/s and never runs: faster requests are walked at this.
+inline constexpr float kMaxTrajectorySpeed = 1.8f;
 
 // Where the control would put the six future keys if obeyed exactly, from `root`.
 FutureKeys DesiredFuture(const lnsm::RootFrame& root,

@@ -17,21 +17,7 @@
 
 #include "host_common.h"
 
-namespace {
-
-bool ParseVec3(const char* text, float out[3]) {
-  return text != nullptr && std::sscanf(text, "%f,%f,%f", &out[0], &out[1], &out[2]) == 3;
-}
-
-void WriteFloats(std::FILE* f, const float* v, int n) {
-  std::fputc('[', f);
-  for (int i = 0; i < n; ++i) std::fprintf(f, i ? ", %.6f" : "%.6f", v[i]);
-  std::fputc(']', f);
-}
-
-bool WritePoseJson(const char* path, const roam_skeleton_info& skeleton, const roam_goal_result& r) {
-  std::FILE* f = std::fopen(path, "w");
-  if (f == nullptr) return false;
+void WritePoseObject(std::FILE* f, const roam_skeleton_info& skeleton, const roam_goal_result& r) {
   std::fprintf(f, "{\n  \"action\": \"%s\",\n  \"reference\": \"%s\",\n  \"joints\": [\n", r.action == ROAM_ACTION_LIE ? "lie" : "sit",
                r.reference_name);
   for (uint32_t j = 0; j < r.joint_count; ++j) {
@@ -51,7 +37,26 @@ bool WritePoseJson(const char* path, const roam_skeleton_info& skeleton, const r
   WriteFloats(f, r.world_rotations[0], 4);
   std::fprintf(f, "},\n  \"energy\": %.6f,\n  \"stage_energy\": ", r.energy);
   WriteFloats(f, r.stage_energy, static_cast<int>(r.stage_count));
-  std::fprintf(f, ",\n  \"iterations\": %u,\n  \"milliseconds\": %.3f\n}\n", r.iterations, r.milliseconds);
+  std::fprintf(f, ",\n  \"iterations\": %u,\n  \"milliseconds\": %.3f\n}", r.iterations, r.milliseconds);
+}
+
+bool ParseVec3(const char* text, float out[3]) {
+  return text != nullptr && std::sscanf(text, "%f,%f,%f", &out[0], &out[1], &out[2]) == 3;
+}
+
+void WriteFloats(std::FILE* f, const float* v, int n) {
+  std::fputc('[', f);
+  for (int i = 0; i < n; ++i) std::fprintf(f, i ? ", %.6f" : "%.6f", v[i]);
+  std::fputc(']', f);
+}
+
+namespace {
+
+bool WritePoseJson(const char* path, const roam_skeleton_info& skeleton, const roam_goal_result& r) {
+  std::FILE* f = std::fopen(path, "w");
+  if (f == nullptr) return false;
+  WritePoseObject(f, skeleton, r);
+  std::fputc('\n', f);
   return std::fclose(f) == 0;
 }
 

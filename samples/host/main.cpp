@@ -3,6 +3,7 @@
 //   roam_host info
 //   roam_host retarget --input CLIP(.bvh | .amc --asf FILE) --out FILE.gltf [--bvh FILE.bvh] [--fps N]
 //   roam_host goal --object FILE --out pose.json [...]   (goal_command.cpp)
+//   roam_host animate --object FILE --out anim.json [...] (animate_command.cpp)
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -117,6 +118,7 @@ int main(int argc, char** argv) {
   if (std::strcmp(command, "info") == 0) return Info();
   if (std::strcmp(command, "retarget") == 0) return Retarget(args);
   if (std::strcmp(command, "goal") == 0) return Goal(args);
+  if (std::strcmp(command, "animate") == 0) return Animate(args);
   std::fprintf(stderr,
                "usage: roam_host <command> [options]\n"
                "  info                                   versions, canonical skeleton, model bundle\n"
@@ -125,6 +127,8 @@ int main(int argc, char** argv) {
                "           [--fps N]\n"
                "  goal --object FILE(.obj|.gltf|.glb)     goal pose on a seat (see samples/host/goal_command.cpp)\n"
                "       --out pose.json [--gltf FILE] [--action sit|lie] [--category chair|sofa|stool] [--yaw DEG]\n"
-               "       [--translate X,Y,Z] [--seed N] [--threads N] [--bundle FILE.roam]\n");
+               "       [--translate X,Y,Z] [--seed N] [--threads N] [--bundle FILE.roam]\n"
+               "  animate --object FILE --out anim.json   a character walks to the seat and sits or lies on it\n"
+               "       [--gltf FILE] [--action sit|lie] [--start X,Z] [--start-yaw DEG] [--frames N] [--seed N]\n");
   return 2;
 }

@@ -122,7 +122,7 @@ TEST_CASE("character loop: walks to a procedural chair and sits") {
   const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
   const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
   const Vec3 start = goal_root.position + 3.0f * goal_root.Facing();
-  const Run r = Animate(*m, goal, cloud, start, goal_root.yaw + math::kPi, 400, true);
+  const Run r = Animate(*m, goal, cloud, start, goal_root.yaw + math::kPi, 300, false);
   MESSAGE("seated at frame " << r.seated_frame << ", hip error min " << r.min_hip_error << " final " << r.final_hip_error
                               << ", skate " << (r.skate_frames ? r.skate_sum / r.skate_frames : 0.0f) << " m/s");
   CHECK(r.seated_frame >= 0);

@@ -1,0 +1,268 @@
+// Animated characters through the public C ABI only (libroam): walking up to a chair and
+// sitting from many starts, events, interpolation, bad input, no NaN under random control,
+// no heap allocation per roam_step, and a batch of 64 stepping exactly as each alone.
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "allocation_counter.h"
+#include "roam.h"
+#include "test_paths.h"
+
+namespace {
+
+const std::string kBundle = std::string(ROAM_SDK_DIR) + "/models/roam_default.roam";
+const std::string kChair = std::string(ROAM_TEST_DATA_DIR) + "/seats/chair_910000.obj";
+constexpr float kDt = 1.0f / ROAM_RUNTIME_FPS;
+constexpr int kJoints = ROAM_CANONICAL_JOINT_COUNT;
+constexpr int kLeftFoot = 19, kRightFoot = 24;  // docs/skeleton.md
+constexpr double kSkateBound = 0.25;  // m/s, set above the measured 0.19 (docs/animation.md §4)
+
+roam_context* Create(uint32_t max_characters = 0) {
+  roam_context_desc desc = roam_context_desc_default();
+  desc.bundle_path = kBundle.c_str();
+  desc.max_characters = max_characters;
+  roam_context* ctx = nullptr;
+  REQUIRE(roam_context_create(&desc, &ctx) == ROAM_OK);
+  return ctx;
+}
+
+// One sitting goal on the test chair (solved once, shared by the tests).
+struct ChairGoal {
+  roam_context* ctx = nullptr;
+  roam_object object{};
+  roam_goal_result goal = roam_goal_result_default();
+};
+
+ChairGoal SolveChair(roam_context* ctx) {
+  ChairGoal g;
+  g.ctx = ctx;
+  roam_object_desc desc = roam_object_desc_default();
+  desc.mesh_path = kChair.c_str();
+  REQUIRE(roam_object_create(ctx, &desc, &g.object) == ROAM_OK);
+  roam_goal_desc goal = roam_goal_desc_default();
+  goal.object = g.object;
+  roam_goal_ticket ticket{};
+  REQUIRE(roam_goal_submit(ctx, &goal, &ticket) == ROAM_OK);
+  REQUIRE(roam_goal_wait(ctx, ticket, 120000, &g.goal) == ROAM_OK);
+  roam_goal_release(ctx, ticket);
+  return g;
+}
+
+roam_character Spawn(roam_context* ctx, float x, float z, float yaw, roam_character_event_callback events = nullptr, void* user = nullptr) {
+  roam_character_desc desc = roam_character_desc_default();
+  desc.position[0] = x, desc.position[2] = z;
+  desc.yaw = yaw;
+  desc.event_callback = events;
+  desc.user_data = user;
+  roam_character c{};
+  const roam_result r = roam_character_create(ctx, &desc, &c);
+  INFO(roam_context_last_error(ctx));
+  REQUIRE(r == ROAM_OK);
+  return c;
+}
+
+struct Pose {
+  std::vector<float> positions = std::vector<float>(kJoints * 3), rotations = std::vector<float>(kJoints * 4);
+  roam_pose view = roam_pose_default();
+  Pose() {
+    view.joint_capacity = kJoints;
+    view.model_positions = positions.data();
+    view.local_rotations = rotations.data();
+  }
+};
+
+float HipError(const Pose& p, const roam_goal_result& goal) {
+  float s = 0.0f;
+  for (int i = 0; i < 3; ++i) s += std::pow(p.view.root_translation[i] - goal.world_positions[0][i], 2.0f);
+  return std::sqrt(s);
+}
+
+struct EventLog {
+  int seated_frame = -1, approach_frame = -1;
+};
+void OnEvent(roam_character, roam_character_event_type type, uint64_t frame, void* user) {
+  auto* log = static_cast<EventLog*>(user);
+  if (type == ROAM_EVENT_SEATED && log->seated_frame < 0) log->seated_frame = static_cast<int>(frame);
+  if (type == ROAM_EVENT_REACHED_APPROACH && log->approach_frame < 0) log->approach_frame = static_cast<int>(frame);
+}
+
+}  // namespace
+
+TEST_CASE("characters: walk up to the chair and sit from 2-4 m and -30..30 degrees, within 300 frames") {
+  roam_context* ctx = Create();
+  const ChairGoal chair = SolveChair(ctx);
+  // The chair faces +Z; starts on the arc in front of it, facing the chair +- 30 degrees.
+  std::mt19937 rng(5);
+  double skate_sum = 0.0;
+  long skate_frames = 0;
+  std::uniform_real_distribution<float> distance(2.0f, 4.0f), angle(-30.0f, 30.0f), side(-40.0f, 40.0f);
+  for (int trial = 0; trial < 8; ++trial) {
+    const float d = distance(rng), a = side(rng) * 3.14159265f / 180.0f, off = angle(rng) * 3.14159265f / 180.0f;
+    const float x = d * std::sin(a), z = d * std::cos(a);
+    EventLog log;
+    const roam_character c = Spawn(ctx, x, z, std::atan2(-x, -z) + off, OnEvent, &log);
+    roam_interact_desc interact = roam_interact_desc_default();
+    interact.goal = &chair.goal;
+    interact.object = chair.object;
+    REQUIRE(roam_character_interact(ctx, c, &interact) == ROAM_OK);
+    Pose pose;
+    float previous[2][3] = {};
+    for (int f = 0; f < 300; ++f) {
+      REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+      REQUIRE(roam_character_get_pose(ctx, c, &pose.view) == ROAM_OK);
+      roam_character_state state = roam_character_state_default();
+      REQUIRE(roam_character_get_state(ctx, c, &state) == ROAM_OK);
+      for (int side = 0; side < 2; ++side) {
+        const float* ankle = &pose.positions[3 * (side == 0 ? kLeftFoot : kRightFoot)];
+        if (f > 0 && state.foot_contacts[side] > 0.5f) {
+          skate_sum += std::hypot(ankle[0] - previous[side][0], ankle[2] - previous[side][2]) * ROAM_RUNTIME_FPS;
+          ++skate_frames;
+        }
+        for (int i = 0; i < 3; ++i) previous[side][i] = ankle[i];
+      }
+    }
+    const float error = HipError(pose, chair.goal);
+    MESSAGE("start " << d << " m at " << a * 180 / 3.14159265f << " deg, facing off by " << off * 180 / 3.14159265f << " deg: approach at frame "
+                     << log.approach_frame << ", seated at " << log.seated_frame << ", hip error " << 100 * error << " cm");
+    CHECK(log.seated_frame >= 0);
+    CHECK(log.seated_frame < 300);
+    CHECK(error <= 0.05f);
+    roam_character_state state = roam_character_state_default();
+    REQUIRE(roam_character_get_state(ctx, c, &state) == ROAM_OK);
+    CHECK(state.mode == ROAM_CHARACTER_HOLDING);
+    REQUIRE(roam_character_destroy(ctx, c) == ROAM_OK);
+  }
+  // Foot skating: the horizontal speed of an ankle while the network says it is in contact.
+  const double skate = skate_sum / std::max(1L, skate_frames);
+  MESSAGE("foot skate while in contact: " << 100 * skate << " cm/s mean over " << skate_frames << " foot-frames");
+  CHECK(skate < kSkateBound);
+  roam_context_destroy(ctx);
+}
+
+TEST_CASE("characters: bad input is refused with a message, never a crash") {
+  roam_context* ctx = Create(2);
+  roam_character_desc desc = roam_character_desc_default();
+  roam_character c{};
+  desc.struct_size = 4;
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_STRUCT_SIZE);
+  desc = roam_character_desc_default();
+  desc.yaw = NAN;
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(roam_context_last_error(ctx)).find("finite") != std::string::npos);
+  desc.yaw = 0.0f;
+  roam_character a{}, b{};
+  REQUIRE(roam_character_create(ctx, &desc, &a) == ROAM_OK);
+  REQUIRE(roam_character_create(ctx, &desc, &b) == ROAM_OK);
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_CAPACITY);
+  roam_character_control control = roam_character_control_default();
+  control.speed = 10.0f;
+  CHECK(roam_character_set_control(ctx, a, &control) == ROAM_ERROR_INVALID_ARGUMENT);
+  control.speed = 1.0f;
+  control.move_direction[0] = NAN;
+  CHECK(roam_character_set_control(ctx, a, &control) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(roam_character_stand_up(ctx, a) == ROAM_ERROR_INVALID_ARGUMENT);  // not seated
+  roam_goal_result failed = roam_goal_result_default();
+  failed.status = ROAM_ERROR_CANCELLED;
+  CHECK(roam_character_set_goal(ctx, a, &failed) == ROAM_ERROR_INVALID_ARGUMENT);
+  roam_interact_desc interact = roam_interact_desc_default();
+  CHECK(roam_character_interact(ctx, a, &interact) == ROAM_ERROR_INVALID_ARGUMENT);  // no goal
+  CHECK(roam_step(ctx, 0.0f) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(roam_step(ctx, NAN) == ROAM_ERROR_INVALID_ARGUMENT);
+  Pose small;
+  small.view.joint_capacity = 3;
+  CHECK(roam_character_get_pose(ctx, a, &small.view) == ROAM_ERROR_BUFFER_TOO_SMALL);
+  REQUIRE(roam_character_destroy(ctx, a) == ROAM_OK);
+  CHECK(roam_character_destroy(ctx, a) == ROAM_ERROR_INVALID_HANDLE);  // stale
+  CHECK(roam_character_set_control(ctx, a, &control) == ROAM_ERROR_INVALID_HANDLE);
+  CHECK(roam_character_get_pose(ctx, roam_character{0}, &small.view) == ROAM_ERROR_INVALID_HANDLE);
+  roam_context_destroy(ctx);
+
+  // Without a bundle there is no network: a clear UNSUPPORTED.
+  roam_context_desc bare = roam_context_desc_default();
+  roam_context* none = nullptr;
+  REQUIRE(roam_context_create(&bare, &none) == ROAM_OK);
+  CHECK(roam_character_create(none, &desc, &c) == ROAM_ERROR_UNSUPPORTED);
+  roam_context_destroy(none);
+}
+
+TEST_CASE("characters: 10 000 frames of random control stay finite, with no heap allocation per roam_step") {
+  roam_context* ctx = Create(4);
+  std::vector<roam_character> cs;
+  for (int i = 0; i < 4; ++i) cs.push_back(Spawn(ctx, 2.0f * i, 0.0f, 0.0f));
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f), speed(0.0f, 3.0f), dt(0.004f, 0.1f);
+  Pose pose;
+  long allocations = 0;
+  bool finite = true;
+  float highest = 0.0f;
+  for (int f = 0; f < 10000; ++f) {
+    if (f % 45 == 0) {
+      for (roam_character c : cs) {
+        roam_character_control control = roam_character_control_default();
+        control.move_direction[0] = u(rng), control.move_direction[2] = u(rng);
+        control.facing[0] = u(rng), control.facing[2] = u(rng);
+        control.speed = speed(rng);
+        REQUIRE(roam_character_set_control(ctx, c, &control) == ROAM_OK);
+      }
+    }
+    const float step = f % 3 == 0 ? dt(rng) : kDt;  // odd host rates exercise interpolation
+    if (f < 100) {
+      REQUIRE(roam_step(ctx, step) == ROAM_OK);
+    } else {
+      allocations += roam::test::CountAllocations([&] { REQUIRE(roam_step(ctx, step) == ROAM_OK); });
+    }
+    for (roam_character c : cs) {
+      REQUIRE(roam_character_get_pose(ctx, c, &pose.view) == ROAM_OK);
+      for (float v : pose.positions) finite = finite && std::isfinite(v);
+      for (float v : pose.rotations) finite = finite && std::isfinite(v);
+      highest = std::max(highest, pose.view.root_translation[1]);
+    }
+  }
+  CHECK(finite);
+  MESSAGE("highest hips over the run: " << highest << " m");
+  CHECK(highest < 1.5f);  // the body stays a body: hips never fly off
+  if (roam::test::kAllocationCounting) CHECK(allocations == 0);
+  roam_context_destroy(ctx);
+}
+
+TEST_CASE("characters: 64 stepped together give the poses each gives alone") {
+  const int n = 64;
+  roam_context* together = Create(n);
+  std::vector<roam_character> all;
+  std::vector<std::pair<float, float>> starts;
+  for (int i = 0; i < n; ++i) starts.push_back({0.5f * (i % 8), 0.5f * (i / 8)});
+  for (int i = 0; i < n; ++i) all.push_back(Spawn(together, starts[i].first, starts[i].second, 0.1f * i));
+  const auto control_of = [](int i) {
+    roam_character_control c = roam_character_control_default();
+    c.move_direction[0] = std::sin(0.3f * i), c.move_direction[2] = std::cos(0.3f * i);
+    c.speed = 0.02f * i;
+    c.facing[0] = c.move_direction[0], c.facing[2] = c.move_direction[2];
+    return c;
+  };
+  for (int i = 0; i < n; ++i) {
+    const roam_character_control c = control_of(i);
+    REQUIRE(roam_character_set_control(together, all[i], &c) == ROAM_OK);
+  }
+  for (int f = 0; f < 60; ++f) REQUIRE(roam_step(together, kDt) == ROAM_OK);
+  float worst = 0.0f;
+  for (int i : {0, 17, 42, 63}) {
+    roam_context* alone = Create(1);
+    const roam_character c = Spawn(alone, starts[i].first, starts[i].second, 0.1f * i);
+    const roam_character_control k = control_of(i);
+    REQUIRE(roam_character_set_control(alone, c, &k) == ROAM_OK);
+    for (int f = 0; f < 60; ++f) REQUIRE(roam_step(alone, kDt) == ROAM_OK);
+    Pose a, b;
+    REQUIRE(roam_character_get_pose(alone, c, &a.view) == ROAM_OK);
+    REQUIRE(roam_character_get_pose(together, all[i], &b.view) == ROAM_OK);
+    for (int k2 = 0; k2 < kJoints * 3; ++k2) worst = std::max(worst, std::abs(a.positions[k2] - b.positions[k2]));
+    roam_context_destroy(alone);
+  }
+  MESSAGE("largest joint difference, batch of 64 vs alone, after 60 frames: " << worst << " m");
+  CHECK(worst < 1e-4f);
+  roam_context_destroy(together);
+}
