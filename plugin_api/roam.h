@@ -451,10 +451,25 @@ typedef void (*roam_character_pose_callback)(roam_character character, const roa
 typedef void (*roam_character_event_callback)(roam_character character, roam_character_event_type type,
                                               uint64_t frame, void* user_data);
 
+/* The host's own rig, onto which every pose of a character is retargeted (rest-pose-aligned
+ * rotation transfer, root motion scaled by leg length; docs/animation.md §6). Copied at
+ * roam_character_create. */
+#define ROAM_MAX_HOST_JOINTS 256
+typedef struct roam_host_skeleton {
+  uint32_t joint_count;               /* 1 .. ROAM_MAX_HOST_JOINTS */
+  const char* const* names;           /* joint_count UTF-8 names (used when canonical_joints is NULL) */
+  const int32_t* parents;             /* -1 for joint 0 only; parents[i] < i */
+  const float* rest_translations;     /* joint_count * 3, metres, in the parent's frame */
+  const float* rest_rotations;        /* joint_count * 4 (x, y, z, w) local rest rotations; NULL: identity */
+  const int32_t* canonical_joints;    /* optional: per joint the canonical joint index it is, or -1;
+                                         NULL: matched by name (canonical, Bandai, CMU, HDM05 names) */
+} roam_host_skeleton;
+
 typedef struct roam_character_desc {
   uint32_t struct_size;
   float position[3];            /* start, on the floor (y ignored) */
   float yaw;                    /* start facing, radians about +Y (0: facing +Z) */
+  const roam_host_skeleton* host_skeleton;  /* optional: poses come out on this rig */
   roam_character_pose_callback pose_callback;    /* optional: once per roam_step */
   roam_character_event_callback event_callback;  /* optional */
   void* user_data;
@@ -558,7 +573,9 @@ ROAM_API roam_result roam_character_get_state(roam_context* context, roam_charac
  * character per call, event callbacks as events happen. No heap allocation after the first
  * call. The context's thread. */
 ROAM_API roam_result roam_step(roam_context* context, float dt);
-/* The character's pose at the time of the last roam_step (interpolated), canonical skeleton. */
+/* The character's pose at the time of the last roam_step (interpolated): on the canonical
+ * skeleton, or on the host skeleton when the character has one (joint_count = its joints;
+ * ROAM_ERROR_BUFFER_TOO_SMALL when joint_capacity is below that). Pose callbacks get the same. */
 ROAM_API roam_result roam_character_get_pose(roam_context* context, roam_character character, roam_pose* out_pose);
 
 #ifdef __cplusplus

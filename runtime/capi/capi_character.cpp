@@ -54,9 +54,33 @@ void Show(StoredCharacter* c, float alpha) {
     c->shown_positions[j] = c->previous_positions[j] + alpha * (c->state.positions[j] - c->previous_positions[j]);
     c->shown_rotations[j] = c->previous_rotations[j].slerp(alpha, c->state.rotations[j]).normalized();
   }
+  if (HostCharacter* h = c->host.get()) {
+    const Vec3 offset = h->previous_offset + alpha * (h->root.offset - h->previous_offset);
+    const Vec3 hips = HostRootMotion::Place(c->shown_positions[kHips], offset, h->rig.Scale());
+    h->rig.Retarget(c->shown_rotations, c->shown_positions, hips, h->local, h->world, h->positions);
+  }
+}
+
+void FillHostPose(const HostCharacter& h, roam_pose* pose) {
+  const uint32_t n = static_cast<uint32_t>(h.rig.JointCount());
+  pose->joint_count = n;
+  for (int i = 0; i < 3; ++i) pose->root_translation[i] = h.positions[0][i];
+  for (uint32_t j = 0; j < n && j < pose->joint_capacity; ++j) {
+    if (pose->local_rotations) {
+      float* q = pose->local_rotations + 4 * j;
+      q[0] = h.local[j].x(), q[1] = h.local[j].y(), q[2] = h.local[j].z(), q[3] = h.local[j].w();
+    }
+    if (pose->model_positions) {
+      for (int i = 0; i < 3; ++i) pose->model_positions[3 * j + i] = h.positions[j][i];
+    }
+  }
 }
 
 void FillPose(const StoredCharacter& c, roam_pose* pose) {
+  if (c.host) {
+    FillHostPose(*c.host, pose);
+    return;
+  }
   std::array<Quat, kCanonicalJointCount> local;
   control::LocalFromWorld(c.shown_rotations, local);
   const uint32_t n = std::min<uint32_t>(pose->joint_capacity, kCanonicalJointCount);
@@ -105,6 +129,7 @@ bool StepFrame(roam_context* ctx) {
   ctx->characters.ForEach([&](StoredCharacter& c) {
     c.previous_positions = c.state.positions;
     c.previous_rotations = c.state.rotations;
+    if (c.host) c.host->previous_offset = c.host->root.offset;
     a.batch.push_back(&c.state);  // capacity reserved for every slot: no allocation
     a.batch_owners.push_back(&c);
   });
@@ -119,8 +144,46 @@ bool StepFrame(roam_context* ctx) {
   }
   control::CharacterStepJob job{&a.model, &a.buffers, a.batch, {}};
   const bool ok = job.Run();
-  for (size_t i = 0; i < a.batch_owners.size(); ++i) FireEvents(a.batch_owners[i], events[i]);
+  for (size_t i = 0; i < a.batch_owners.size(); ++i) {
+    StoredCharacter* c = a.batch_owners[i];
+    if (c->host) c->host->root.Advance(c->state.positions[kHips], c->host->rig.Scale(), c->state.blend_weight);
+    FireEvents(c, events[i]);
+  }
   return ok;
+}
+
+// Copies and checks the host's skeleton, builds its rig and buffers.
+roam_result MakeHost(roam_context* ctx, const roam_host_skeleton& h, std::unique_ptr<HostCharacter>* out) {
+  if (h.joint_count < 1 || h.joint_count > ROAM_MAX_HOST_JOINTS || h.parents == nullptr || h.rest_translations == nullptr)
+    return Invalid(ctx, "roam_character_create: host_skeleton needs 1.." + std::to_string(ROAM_MAX_HOST_JOINTS) +
+                            " joints, parents and rest_translations");
+  if (h.names == nullptr && h.canonical_joints == nullptr)
+    return Invalid(ctx, "roam_character_create: host_skeleton needs names or canonical_joints to map its joints");
+  Skeleton skeleton;
+  std::vector<Quat> rest;
+  std::vector<int> canonical;
+  for (uint32_t j = 0; j < h.joint_count; ++j) {
+    const float* t = h.rest_translations + 3 * j;
+    std::string name = h.names && h.names[j] ? h.names[j] : "joint" + std::to_string(j);
+    skeleton.AddJoint(std::move(name), h.parents[j], Vec3(t[0], t[1], t[2]));
+    if (h.rest_rotations) {
+      const float* q = h.rest_rotations + 4 * j;
+      rest.emplace_back(q[3], q[0], q[1], q[2]);
+    }
+    if (h.canonical_joints) canonical.push_back(h.canonical_joints[j]);
+  }
+  auto host = std::make_unique<HostCharacter>();
+  if (Status s = HostRig::Create(skeleton, rest, canonical, &host->rig); !s.ok()) {
+    return ctx->Fail(s.code, ROAM_LOG_ITEM_INVALID_ARGUMENT, "roam_character_create: " + s.message);
+  }
+  const size_t n = h.joint_count;
+  host->local.assign(n, Quat::Identity());
+  host->world.assign(n, Quat::Identity());
+  host->positions.assign(n, Vec3::Zero());
+  host->pose_rotations.assign(4 * n, 0.0f);
+  host->pose_positions.assign(3 * n, 0.0f);
+  *out = std::move(host);
+  return ROAM_OK;
 }
 
 }  // namespace
@@ -147,6 +210,10 @@ ROAM_API roam_result roam_character_create(roam_context* ctx, const roam_charact
     out->id = 0;
     if (!ctx->animation) return roam::capi::NoAnimation(ctx, "roam_character_create");
     if (!roam::capi::Finite3(desc->position) || !std::isfinite(desc->yaw)) return Invalid(ctx, "roam_character_create: position and yaw must be finite");
+    std::unique_ptr<roam::capi::HostCharacter> host;
+    if (desc->host_skeleton != nullptr) {
+      if (roam_result r = roam::capi::MakeHost(ctx, *desc->host_skeleton, &host); r) return r;
+    }
     const uint32_t id = ctx->characters.Insert(StoredCharacter{});
     if (id == 0) return ctx->Fail(ROAM_ERROR_CAPACITY, ROAM_LOG_ITEM_GENERIC, "roam_character_create: max_characters characters are alive");
     StoredCharacter* c = ctx->characters.Get(id);
@@ -157,6 +224,12 @@ ROAM_API roam_result roam_character_create(roam_context* ctx, const roam_charact
     c->state.control.facing = root.Facing();
     c->previous_positions = c->shown_positions = c->state.positions;
     c->previous_rotations = c->shown_rotations = c->state.rotations;
+    c->host = std::move(host);
+    if (c->host) {
+      c->host->root.Advance(c->state.positions[roam::kHips], c->host->rig.Scale(), 0.0f);
+      c->host->previous_offset = c->host->root.offset;
+      roam::capi::Show(c, 0.0f);
+    }
     c->pose_callback = desc->pose_callback;
     c->event_callback = desc->event_callback;
     c->user_data = desc->user_data;
@@ -297,9 +370,9 @@ ROAM_API roam_result roam_step(roam_context* ctx, float dt) {
       roam::capi::Show(&c, alpha);
       if (c.pose_callback) {
         roam_pose pose = roam_pose_default();
-        pose.joint_capacity = roam::kCanonicalJointCount;
-        pose.local_rotations = c.pose_rotations.data();
-        pose.model_positions = c.pose_positions.data();
+        pose.joint_capacity = c.host ? static_cast<uint32_t>(c.host->rig.JointCount()) : static_cast<uint32_t>(roam::kCanonicalJointCount);
+        pose.local_rotations = c.host ? c.host->pose_rotations.data() : c.pose_rotations.data();
+        pose.model_positions = c.host ? c.host->pose_positions.data() : c.pose_positions.data();
         roam::capi::FillPose(c, &pose);
         c.pose_callback(roam_character{c.id}, &pose, c.user_data);
       }
@@ -314,9 +387,10 @@ ROAM_API roam_result roam_character_get_pose(roam_context* ctx, roam_character c
     StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
     if (c == nullptr) return error;
     if (roam_result r = roam::capi::CheckStruct(ctx, out_pose, out_pose ? out_pose->struct_size : 0, sizeof(roam_pose), "out_pose"); r) return r;
-    if (out_pose->joint_capacity < roam::kCanonicalJointCount)
+    const uint32_t joints = c->host ? static_cast<uint32_t>(c->host->rig.JointCount()) : static_cast<uint32_t>(roam::kCanonicalJointCount);
+    if (out_pose->joint_capacity < joints)
       return ctx->Fail(ROAM_ERROR_BUFFER_TOO_SMALL, ROAM_LOG_ITEM_INVALID_ARGUMENT,
-                       "roam_character_get_pose: joint_capacity is below " + std::to_string(roam::kCanonicalJointCount));
+                       "roam_character_get_pose: joint_capacity is below " + std::to_string(joints) + " (the character's joints)");
     roam::capi::FillPose(*c, out_pose);
     return ROAM_OK;
   });

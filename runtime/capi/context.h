@@ -10,6 +10,7 @@
 #include "capi/handle_pool.h"
 #include "control/character_step.h"
 #include "control/interaction.h"
+#include "retarget/host_rig.h"
 #include "common/status.h"
 #include "motion/clip.h"
 #include "roam.h"
@@ -38,6 +39,16 @@ struct StoredClip {
   std::pmr::vector<math::Quat> local_rotations;  // frame-major, canonical joints
 };
 
+// A character's host rig and the buffers its poses are built in (sized at creation).
+struct HostCharacter {
+  HostRig rig;
+  HostRootMotion root;
+  math::Vec3 previous_offset = math::Vec3::Zero();
+  std::vector<math::Quat> local, world;
+  std::vector<math::Vec3> positions;
+  std::vector<float> pose_rotations, pose_positions;
+};
+
 // An animated character as the context stores it: the runtime state, the high-level
 // interaction, the pose the host sees (interpolated between the last two network frames)
 // and the host's callbacks. Fixed size: stepping never allocates.
@@ -49,6 +60,7 @@ struct StoredCharacter {
   std::array<math::Quat, kCanonicalJointCount> previous_rotations{}, shown_rotations{};
   std::array<float, kCanonicalJointCount * 4> pose_rotations{};  // the callback's roam_pose buffers
   std::array<float, kCanonicalJointCount * 3> pose_positions{};
+  std::unique_ptr<HostCharacter> host;  // null: poses on the canonical skeleton
   roam_character_pose_callback pose_callback = nullptr;
   roam_character_event_callback event_callback = nullptr;
   void* user_data = nullptr;

@@ -3,6 +3,7 @@
 // no heap allocation per roam_step, and a batch of 64 stepping exactly as each alone.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -265,4 +266,105 @@ TEST_CASE("characters: 64 stepped together give the poses each gives alone") {
   MESSAGE("largest joint difference, batch of 64 vs alone, after 60 frames: " << worst << " m");
   CHECK(worst < 1e-4f);
   roam_context_destroy(together);
+}
+
+TEST_CASE("characters: a host rig (own names, extra joints, A-pose rest, 85 % size) follows the canonical pose") {
+  roam_context* ctx = Create(2);
+  roam_skeleton_info canon = roam_skeleton_info_default();
+  REQUIRE(roam_get_skeleton(ctx, &canon) == ROAM_OK);
+  // Host joints: a floor root, then every canonical joint (scaled, renamed), plus a twist
+  // joint halfway down each forearm that the canonical skeleton lacks.
+  std::vector<std::string> names = {"root"};
+  std::vector<int32_t> parents = {-1}, map = {-1};
+  std::vector<float> t = {0, 0, 0}, r = {0, 0, 0, 1};
+  std::vector<int> host_of(kJoints);
+  const float scale = 0.85f;
+  for (int j = 0; j < kJoints; ++j) {
+    const int p = canon.parents[j];
+    const bool forearm_child = p >= 0 && (std::string(canon.names[p]) == "LeftForeArm" || std::string(canon.names[p]) == "RightForeArm");
+    int parent = p < 0 ? 0 : host_of[p];
+    float off[3] = {scale * canon.rest_offsets[j][0], scale * canon.rest_offsets[j][1], scale * canon.rest_offsets[j][2]};
+    if (forearm_child) {  // the twist joint takes half the forearm
+      names.push_back(std::string("twist_") + canon.names[p]);
+      parents.push_back(parent);
+      map.push_back(-1);
+      t.insert(t.end(), {off[0] / 2, off[1] / 2, off[2] / 2});
+      r.insert(r.end(), {0, 0, 0, 1});
+      parent = static_cast<int>(names.size()) - 1;
+      for (float& v : off) v /= 2;
+    }
+    host_of[j] = static_cast<int>(names.size());
+    names.push_back(std::string("host_") + canon.names[j]);
+    parents.push_back(parent);
+    map.push_back(j);
+    t.insert(t.end(), {off[0], off[1], off[2]});
+    // A-pose rest: upper arms 40 degrees down (about the forward axis).
+    const std::string n = canon.names[j];
+    const float a = n == "LeftArm" ? -0.349f : n == "RightArm" ? 0.349f : 0.0f;
+    r.insert(r.end(), {0, 0, std::sin(a), std::cos(a)});
+  }
+  std::vector<const char*> name_ptrs;
+  for (const std::string& n : names) name_ptrs.push_back(n.c_str());
+  roam_host_skeleton host{};
+  host.joint_count = static_cast<uint32_t>(names.size());
+  host.names = name_ptrs.data();
+  host.parents = parents.data();
+  host.rest_translations = t.data();
+  host.rest_rotations = r.data();
+  host.canonical_joints = map.data();
+
+  roam_character_desc desc = roam_character_desc_default();
+  desc.host_skeleton = &host;
+  roam_character rigged{}, plain{};
+  REQUIRE(roam_character_create(ctx, &desc, &rigged) == ROAM_OK);
+  desc.host_skeleton = nullptr;
+  REQUIRE(roam_character_create(ctx, &desc, &plain) == ROAM_OK);
+  roam_character_control walk = roam_character_control_default();
+  walk.move_direction[2] = 1.0f, walk.speed = 1.0f, walk.facing[2] = 1.0f;
+  REQUIRE(roam_character_set_control(ctx, rigged, &walk) == ROAM_OK);
+  REQUIRE(roam_character_set_control(ctx, plain, &walk) == ROAM_OK);
+  std::vector<float> hp(host.joint_count * 3), hr(host.joint_count * 4);
+  roam_pose hpose = roam_pose_default();
+  hpose.joint_capacity = host.joint_count;
+  hpose.model_positions = hp.data();
+  hpose.local_rotations = hr.data();
+  Pose cpose;
+  float worst = 0.0f;
+  for (int f = 0; f < 90; ++f) {
+    REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+    REQUIRE(roam_character_get_pose(ctx, rigged, &hpose) == ROAM_OK);
+    REQUIRE(roam_character_get_pose(ctx, plain, &cpose.view) == ROAM_OK);
+    CHECK(hpose.joint_count == host.joint_count);
+    // Limb bones (a canonical joint to its only child) keep the canonical world direction.
+    for (int j = 1; j < kJoints; ++j) {
+      const int p = canon.parents[j];
+      if (p <= 0 || std::string(canon.names[p]).find("Spine2") != std::string::npos) continue;
+      const float* a = &hp[3 * host_of[p]];
+      const float* b = &hp[3 * host_of[j]];
+      const float* c = &cpose.positions[3 * p];
+      const float* d = &cpose.positions[3 * j];
+      const float u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {d[0] - c[0], d[1] - c[1], d[2] - c[2]};
+      const float nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]), nv = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      if (nu < 1e-4f || nv < 1e-4f) continue;
+      const float cosine = std::clamp((u[0] * v[0] + u[1] * v[1] + u[2] * v[2]) / (nu * nv), -1.0f, 1.0f);
+      worst = std::max(worst, std::acos(cosine) * 57.29578f);
+    }
+  }
+  MESSAGE("host rig: worst limb direction difference over 90 frames of walking " << worst << " deg");
+  CHECK(worst < 5.0f);
+  // The smaller rig's hips are lower by its size.
+  CHECK(hpose.model_positions[3 * host_of[0] + 1] == doctest::Approx(scale * cpose.view.root_translation[1]).epsilon(0.02));
+
+  // Bad rigs are refused with a message.
+  std::vector<int32_t> bad_parents = parents;
+  bad_parents[3] = 7;  // a parent after its child
+  host.parents = bad_parents.data();
+  desc.host_skeleton = &host;
+  roam_character c{};
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(roam_context_last_error(ctx)).find("parent") != std::string::npos);
+  host.parents = parents.data();
+  host.canonical_joints = nullptr;  // names "host_*" match no shipped map
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_UNSUPPORTED);
+  roam_context_destroy(ctx);
 }

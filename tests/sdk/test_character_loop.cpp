@@ -4,13 +4,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <tuple>
 
 #include "control/character_step.h"
 #include "control/interaction.h"
 #include "geometry/surface_sampling.h"
 #include "gps/goal_solver.h"
 #include "lnsm/lnsm_model.h"
+#include "io/motion_file.h"
 #include "ndf/ndf_encoder.h"
+#include "retarget/host_rig.h"
 #include "seats/seat_generator.h"
 #include "test_ndf_support.h"
 
@@ -72,7 +75,16 @@ control::Goal SolveGoal(const Models& m, const sdk::GeneratedSeat& seat, lnsm::A
   return goal;
 }
 
+// Every frame of a run, for retargeting afterwards.
+struct Frame {
+  std::array<Quat, kCanonicalJointCount> rotations;
+  std::array<Vec3, kCanonicalJointCount> positions;
+  float contacts[2];
+  float blend_weight;
+};
+
 struct Run {
+  std::vector<Frame> frames;
   int seated_frame = -1;
   float min_hip_error = 1e9f, final_hip_error = 0.0f;
   float skate_sum = 0.0f;
@@ -101,6 +113,7 @@ Run Animate(const Models& m, const control::Goal& goal, std::span<const Vec3> cl
     control::FootSkate(s, previous, skate);
     for (int side = 0; side < 2; ++side)
       if (s.contacts[side] > 0.5f) r.skate_sum += skate[side], ++r.skate_frames;
+    r.frames.push_back({s.rotations, s.positions, {s.contacts[0], s.contacts[1]}, s.blend_weight});
     const float e = (s.positions[kHips] - goal.positions[kHips]).norm();
     r.min_hip_error = std::min(r.min_hip_error, e);
     r.final_hip_error = e;
@@ -110,6 +123,85 @@ Run Animate(const Models& m, const control::Goal& goal, std::span<const Vec3> cl
                   s.goal_distance, s.blend_weight, s.actions[0], s.actions[1], s.actions[2], s.actions[3], e, s.contacts[0], s.contacts[1]);
   }
   return r;
+}
+
+// The skating measure of docs/animation.md §4 over a sequence of ankle positions.
+double MeanSkate(const std::vector<Frame>& frames, const std::vector<std::array<Vec3, 2>>& ankles) {
+  double sum = 0.0;
+  int n = 0;
+  for (size_t t = 1; t < frames.size(); ++t)
+    for (int side = 0; side < 2; ++side)
+      if (frames[t].contacts[side] > 0.5f) {
+        const Vec3 d = ankles[t][side] - ankles[t - 1][side];
+        sum += std::hypot(d.x(), d.z()) * lnsm::kFrameRate, ++n;
+      }
+  return n ? sum / n : 0.0;
+}
+
+struct RigCheck {
+  float worst_degrees = 0.0f;
+  std::string worst_bone;
+  int bones = 0, branches = 0;
+  double host_skate = 0.0, canonical_skate = 0.0;
+  float scale = 1.0f;
+  float final_hip_error = 0.0f;  // host hips vs canonical hips at the end
+};
+
+// Drives a host rig from a recorded run and measures it against the canonical frames.
+RigCheck DriveRig(const Skeleton& skeleton, const Run& run) {
+  HostRig rig;
+  const Status s = HostRig::Create(skeleton, {}, {}, &rig);
+  REQUIRE_MESSAGE(s.ok(), s.message);
+  RigCheck out;
+  out.scale = rig.Scale();
+  const int n = rig.JointCount();
+  std::vector<Quat> local(n), world(n);
+  std::vector<Vec3> pos(n);
+  HostRootMotion root;
+  int left = -1, right = -1;
+  for (int j = 0; j < n; ++j) {
+    if (rig.CanonicalOf(j) == kLeftFoot) left = j;
+    if (rig.CanonicalOf(j) == kRightFoot) right = j;
+  }
+  REQUIRE(left >= 0);
+  REQUIRE(right >= 0);
+  std::vector<std::array<Vec3, 2>> host_ankles, canon_ankles;
+  std::vector<float> first_angle;
+  for (const Frame& f : run.frames) {
+    const Vec3 hips = root.Advance(f.positions[kHips], rig.Scale(), f.blend_weight);
+    REQUIRE(rig.Retarget(f.rotations, f.positions, hips, local, world, pos));
+    // Every mapped host bone (mapped joint -> mapped descendant) against the canonical bone
+    // between the same two joints. The bone a joint's rotation aims (the chain: spine, arms,
+    // legs) must match the canonical direction; the other branches (hips -> thighs, chest ->
+    // shoulders) are rigid offsets whose rest directions differ between rigs, so they must
+    // keep their first-frame angle to the canonical branch (move rigidly with it).
+    int bone = 0;
+    for (int j = 1; j < n; ++j) {
+      const int c = rig.CanonicalOf(j);
+      if (c < 0) continue;
+      int a = skeleton.parents[j];
+      while (a >= 0 && rig.CanonicalOf(a) < 0) a = skeleton.parents[a];
+      if (a < 0) continue;
+      const Vec3 host = pos[j] - pos[a], canon = f.positions[c] - f.positions[rig.CanonicalOf(a)];
+      if (host.norm() < 1e-3f || canon.norm() < 1e-3f) continue;
+      float degrees = std::acos(std::clamp(host.normalized().dot(canon.normalized()), -1.0f, 1.0f)) * math::kRadToDeg;
+      const bool aimed = rig.AimOf(a) == j;
+      if (&f == &run.frames[0]) {
+        first_angle.push_back(degrees);
+        ++(aimed ? out.bones : out.branches);
+      }
+      if (!aimed) degrees = std::abs(degrees - first_angle[bone]);
+      ++bone;
+      if (degrees > out.worst_degrees) out.worst_bone = skeleton.joint_names[a] + "->" + skeleton.joint_names[j];
+      out.worst_degrees = std::max(out.worst_degrees, degrees);
+    }
+    host_ankles.push_back({pos[left], pos[right]});
+    canon_ankles.push_back({f.positions[kLeftFoot], f.positions[kRightFoot]});
+    out.final_hip_error = (Vec3(hips.x(), 0, hips.z()) - Vec3(f.positions[kHips].x(), 0, f.positions[kHips].z())).norm();
+  }
+  out.host_skate = MeanSkate(run.frames, host_ankles);
+  out.canonical_skate = MeanSkate(run.frames, canon_ankles);
+  return out;
 }
 
 }  // namespace
@@ -127,6 +219,44 @@ TEST_CASE("character loop: walks to a procedural chair and sits") {
                               << ", skate " << (r.skate_frames ? r.skate_sum / r.skate_frames : 0.0f) << " m/s");
   CHECK(r.seated_frame >= 0);
   CHECK(r.final_hip_error < 0.05f);
+}
+
+
+TEST_CASE("character loop: Bandai and CMU host rigs keep every mapped bone's direction and their feet planted") {
+  const Models* m = Shipped();
+  if (m == nullptr) return;
+  const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kChair, 3);
+  std::vector<Vec3> cloud;
+  const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
+  const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
+  const Run run = Animate(*m, goal, cloud, goal_root.position + 3.0f * goal_root.Facing(), goal_root.yaw + math::kPi, 300, false);
+  // Host rigs in metres: Bandai BVH is in cm, the CMU conversion in units of ~0.0575 m.
+  std::vector<std::tuple<std::string, std::string, float>> rigs = {
+      {"Bandai", test::SdkDataPath("motion/bandai/dataset-1_walk_normal_001.bvh"), 0.01f},
+      {"Bandai at 80 %", test::SdkDataPath("motion/bandai/dataset-1_walk_normal_001.bvh"), 0.008f}};  // a smaller body
+  const std::string cmu = std::string(ROAM_SHARED_DATA_DIR) + "/mocap/cmu/113_15.bvh";
+  if (std::FILE* f = std::fopen(cmu.c_str(), "rb")) {
+    std::fclose(f);
+    rigs.push_back({"CMU", cmu, 0.0575f});
+  } else {
+    MESSAGE("skipping the CMU rig: " << cmu << " not found (shared data absent)");
+  }
+  for (const auto& [name, path, metres] : rigs) {
+    Clip clip;
+    MotionFileRequest request;
+    request.path = path;
+    REQUIRE(ImportMotionFile(request, &clip).ok());
+    for (Vec3& offset : clip.skeleton.rest_offsets) offset *= metres;
+    const RigCheck r = DriveRig(clip.skeleton, run);
+    MESSAGE(name << " rig (" << clip.skeleton.JointCount() << " joints, " << r.bones << " aimed bones + " << r.branches << " branches, leg scale " << r.scale
+                 << "): worst bone direction " << r.worst_degrees << " deg (" << r.worst_bone << "); foot skate " << 100 * r.host_skate << " cm/s (canonical "
+                 << 100 * r.canonical_skate << " cm/s, x scale " << 100 * r.scale * r.canonical_skate << "); hips end " << 100 * r.final_hip_error
+                 << " cm from the canonical hips");
+    CHECK(r.bones >= 12);
+    CHECK(r.worst_degrees <= 5.0f);
+    CHECK(r.host_skate <= r.scale * r.canonical_skate * 1.1 + 0.005);  // no extra skate beyond the scaled stride
+    CHECK(r.final_hip_error < 0.02f);  // seated where the canonical character sits
+  }
 }
 
 }  // namespace roam
