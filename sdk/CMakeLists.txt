@@ -17,12 +17,19 @@ target_link_libraries(roam_sdk_motiondb PUBLIC roam_runtime)
 target_compile_options(roam_sdk_motiondb PRIVATE -Wall -Wextra)
 target_compile_definitions(roam_sdk_motiondb PUBLIC ROAM_MOTIONDB_ANNOTATIONS="${CMAKE_CURRENT_SOURCE_DIR}/motiondb/annotations")
 
+# Characters stepped and measured offline (Goal PE, skating): tools, tests, the evaluator.
+file(GLOB animation_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/animation/*.cpp)
+add_library(roam_sdk_animation STATIC ${animation_sources})
+target_include_directories(roam_sdk_animation PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roam_sdk_animation PUBLIC roam_runtime)
+target_compile_options(roam_sdk_animation PRIVATE -Wall -Wextra)
+
 file(GLOB tool_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*_main.cpp)
 foreach(source IN LISTS tool_sources)
   get_filename_component(name ${source} NAME_WE)
   string(REPLACE "_main" "" name ${name})
   add_executable(roam-${name} ${source})
-  target_link_libraries(roam-${name} PRIVATE roam_sdk_seats roam_sdk_motiondb)
+  target_link_libraries(roam-${name} PRIVATE roam_sdk_seats roam_sdk_motiondb roam_sdk_animation)
 endforeach()
 
 option(ROAM_BUILD_TRAINERS "Build the libtorch trainers (needs Debian libtorch-dev)" ON)

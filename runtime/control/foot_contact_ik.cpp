@@ -39,9 +39,13 @@ bool FootContactIkJob::Run() const {
     const Vec3 slip = predicted - lock.position;
     if (!lock.locked && c > settings.lock_above) {
       lock.locked = true;
-      lock.position = previous_positions[leg.ankle];  // where the foot is seen now: no jump
-    } else if (lock.locked && (c < settings.release_below || Vec3(slip.x(), 0, slip.z()).norm() > settings.max_slip)) {
-      lock.locked = false;
+      // Where the foot is seen now (no horizontal jump), on the floor: contact means the
+      // ground (y = 0, the SDK's floor), even when the prediction hovers above it.
+      lock.position = previous_positions[leg.ankle];
+      lock.position.y() = kCanonicalAnkleHeight;
+    } else if (lock.locked && (c < settings.release_below || Vec3(slip.x(), 0, slip.z()).norm() > settings.max_slip ||
+                               (lock.position - world_positions[leg.hip]).norm() > settings.max_reach * CanonicalLegLength())) {
+      lock.locked = false;  // contact over, or the body has moved on: a held foot would hang in the air
     }
     lock.weight = lock.locked ? std::min(1.0f, lock.weight + 1.0f / settings.fade_in_frames)
                               : std::max(0.0f, lock.weight - 1.0f / settings.fade_out_frames);

@@ -13,7 +13,8 @@ namespace roam::control {
 struct FootIkSettings {
   float lock_above = 0.5f;       // contact probability that locks a foot
   float release_below = 0.35f;   // ... and that releases it (hysteresis)
-  float max_slip = 0.30f;        // a lock further than this from the prediction lets go (m)
+  float max_slip = 0.15f;        // a lock further than this from the prediction lets go (m)
+  float max_reach = 0.98f;       // ... and one the leg cannot reach (fraction of its length)
   float fade_in_frames = 3.0f;
   float fade_out_frames = 6.0f;
 };

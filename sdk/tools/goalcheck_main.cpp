@@ -3,6 +3,10 @@
 //   roam-goalcheck --bundle FILE.roam --seats DIR [--action sit|lie] [--random-transform SEED]
 //                  [--out DIR] [--csv FILE]      (the 36 shared seats, or any OBJ folder)
 //   roam-goalcheck --bundle FILE.roam --procedural N [--category chair|sofa2|...] [--seed S] ...
+//   ... --animate N [--animate-csv FILE]   then the paper's Goal PE protocol (docs/animation.md §7):
+//       from N starts 2-4 m away (in front, +-90 degrees around the seat's front, facing the seat
+//       +-30 degrees) a character walks up and settles, 300 frames, with and without blending
+//       (--animate-no-ik 1: foot-contact IK off, for the skating comparison)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +24,8 @@
 #include "io/gltf_mesh_import.h"
 #include "math/rotation.h"
 #include "ndf/ndf_encoder.h"
+#include "animation/approach_run.h"
+#include "lnsm/lnsm_model.h"
 #include "seats/goal_metrics.h"
 #include "seats/seat_generator.h"
 
@@ -169,6 +175,18 @@ int main(int argc, char** argv) {
       options.schedule.stages[stage].weights.pose_prior = r;
     }
   }
+  const int animate_starts = Arg(argc, argv, "--animate") ? std::stoi(Arg(argc, argv, "--animate")) : 0;
+  lnsm::LnsmModel motion;
+  if (animate_starts > 0) {
+    if (Status s = lnsm::LoadLnsmModelFile(bundle_path, &motion); !s.ok()) return Fail(s);
+  }
+  std::FILE* animate_csv = Arg(argc, argv, "--animate-csv") ? std::fopen(Arg(argc, argv, "--animate-csv"), "w") : nullptr;
+  if (animate_csv)
+    std::fprintf(animate_csv, "seat,category,start,distance_m,azimuth_deg,facing_off_deg,blending,approach_frame,settled_frame,hip_pe_cm,hand_pe_cm,avg_pe_cm,final_hip_cm,skate_cm_s\n");
+  struct PeSum {
+    double hip = 0, hand = 0, avg = 0, skate = 0;
+    int runs = 0, settled = 0;
+  } pe[2];  // [0] without, [1] with blending
   gps::SpdEnergy energy;
   std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
   if (csv) std::fprintf(csv, "seat,category,object_height_m,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,torso_up,energy,iterations,ms\n");
@@ -235,6 +253,34 @@ int main(int argc, char** argv) {
                    reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos, m.torso_up,
                    result.energy, result.iterations, ms);
     }
+    for (int k = 0; k < animate_starts; ++k) {
+      control::Goal goal;
+      goal.active = true;
+      goal.action = action == "lie" ? lnsm::kLie : lnsm::kSit;
+      std::array<math::Quat, kCanonicalJointCount> local;
+      gps::SpdPoseForwardKinematics(result.pose, local, goal.rotations, goal.positions);
+      Xoshiro256 rng(Xoshiro256::Derive(NameSeed(seat.name), 1000 + k));
+      const float distance = rng.Uniform(2.0f, 4.0f), azimuth = rng.Uniform(-90.0f, 90.0f), off = rng.Uniform(-30.0f, 30.0f);
+      const Vec3 hips(goal.positions[kHips].x(), 0.0f, goal.positions[kHips].z());
+      const Vec3 start = hips + distance * (Eigen::AngleAxisf(azimuth * math::kDegToRad, Vec3::UnitY()) * front);
+      ApproachOptions approach;
+      approach.foot_ik = Arg(argc, argv, "--animate-no-ik") == nullptr;
+      approach.start = start;
+      approach.start_yaw = std::atan2(hips.x() - start.x(), hips.z() - start.z()) + off * math::kDegToRad;
+      for (int blend = 1; blend >= 0; --blend) {
+        approach.bidirectional_blending = blend == 1;
+        ApproachResult r;
+        if (Status as = RunApproach(motion, goal, cloud.points, approach, &r); !as.ok()) return Fail(as);
+        PeSum& sum = pe[blend];
+        sum.hip += r.hip_pe, sum.hand += r.hand_pe, sum.avg += r.avg_pe, sum.skate += r.MeanSkate();
+        ++sum.runs;
+        sum.settled += r.settled_frame >= 0;
+        if (animate_csv)
+          std::fprintf(animate_csv, "%s,%s,%d,%.2f,%.1f,%.1f,%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n", seat.name.c_str(), seat.category.c_str(), k,
+                       distance, azimuth, off, blend, r.approach_frame, r.settled_frame, 100 * r.hip_pe, 100 * r.hand_pe, 100 * r.avg_pe,
+                       100 * r.final_hip_error, 100 * r.MeanSkate());
+      }
+    }
     if (out_dir) {
       const Clip still = gps::SpdPoseClip(result.pose);
       GltfExportOptions gltf;
@@ -243,6 +289,13 @@ int main(int argc, char** argv) {
     }
   }
   if (csv) std::fclose(csv);
+  if (animate_csv) std::fclose(animate_csv);
+  for (int blend = 1; blend >= 0 && animate_starts > 0; --blend) {
+    const PeSum& s = pe[blend];
+    std::printf("Goal PE %s blending over %d runs: hip %.2f cm, hand %.2f cm, avg %.2f cm; settled in %d; foot skate %.1f cm/s\n",
+                blend ? "with" : "without", s.runs, 100 * s.hip / s.runs, 100 * s.hand / s.runs, 100 * s.avg / s.runs, s.settled,
+                100 * s.skate / s.runs);
+  }
   std::sort(times.begin(), times.end());
   if (!times.empty()) {
     std::printf("time per goal pose (encode + solve): median %.0f ms, p90 %.0f ms over %zu seats\n", times[times.size() / 2],

@@ -21,7 +21,7 @@ const std::string kChair = std::string(ROAM_TEST_DATA_DIR) + "/seats/chair_91000
 constexpr float kDt = 1.0f / ROAM_RUNTIME_FPS;
 constexpr int kJoints = ROAM_CANONICAL_JOINT_COUNT;
 constexpr int kLeftFoot = 19, kRightFoot = 24;  // docs/skeleton.md
-constexpr double kSkateBound = 0.25;  // m/s, set above the measured 0.19 (docs/animation.md §4)
+constexpr double kSkateBound = 0.25;  // m/s, set above the measured 0.18 (docs/animation.md §4)
 
 roam_context* Create(uint32_t max_characters = 0) {
   roam_context_desc desc = roam_context_desc_default();
@@ -264,7 +264,9 @@ TEST_CASE("characters: 64 stepped together give the poses each gives alone") {
     roam_context_destroy(alone);
   }
   MESSAGE("largest joint difference, batch of 64 vs alone, after 60 frames: " << worst << " m");
-  CHECK(worst < 1e-4f);
+  // A batch runs the same arithmetic in another blocking of the products: one step agrees to
+  // ~1e-6 (tests/unit/test_lnsm_network.cpp) and 60 autoregressive frames grow that to ~1e-4.
+  CHECK(worst < 1e-3f);
   roam_context_destroy(together);
 }
 

@@ -6,8 +6,7 @@
 #include <cstdio>
 #include <tuple>
 
-#include "control/character_step.h"
-#include "control/interaction.h"
+#include "animation/approach_run.h"
 #include "geometry/surface_sampling.h"
 #include "gps/goal_solver.h"
 #include "lnsm/lnsm_model.h"
@@ -75,53 +74,18 @@ control::Goal SolveGoal(const Models& m, const sdk::GeneratedSeat& seat, lnsm::A
   return goal;
 }
 
-// Every frame of a run, for retargeting afterwards.
-struct Frame {
-  std::array<Quat, kCanonicalJointCount> rotations;
-  std::array<Vec3, kCanonicalJointCount> positions;
-  float contacts[2];
-  float blend_weight;
-};
+using Frame = sdk::ApproachFrame;
 
-struct Run {
-  std::vector<Frame> frames;
-  int seated_frame = -1;
-  float min_hip_error = 1e9f, final_hip_error = 0.0f;
-  float skate_sum = 0.0f;
-  int skate_frames = 0;
-};
-
-Run Animate(const Models& m, const control::Goal& goal, std::span<const Vec3> cloud, const Vec3& start, float yaw, int frames, bool verbose) {
-  control::CharacterState s;
-  lnsm::RootFrame root;
-  root.position = start;
-  root.yaw = yaw;
-  control::ResetCharacter(root, &s);
-  control::CharacterStepBuffers buffers;
-  REQUIRE(buffers.Allocate(m.lnsm, 1).ok());
-  control::Interaction in;
-  control::BeginInteraction(goal, cloud, {}, s, &in);
-  control::CharacterState* list[1] = {&s};
-  control::CharacterStepJob job{&m.lnsm, &buffers, list, {}};
-  Run r;
-  for (int f = 0; f < frames; ++f) {
-    const uint32_t events = control::UpdateInteraction(&in, &s);
-    if ((events & control::kEventSeated) && r.seated_frame < 0) r.seated_frame = f;
-    const auto previous = s.positions;
-    REQUIRE(job.Run());
-    float skate[2];
-    control::FootSkate(s, previous, skate);
-    for (int side = 0; side < 2; ++side)
-      if (s.contacts[side] > 0.5f) r.skate_sum += skate[side], ++r.skate_frames;
-    r.frames.push_back({s.rotations, s.positions, {s.contacts[0], s.contacts[1]}, s.blend_weight});
-    const float e = (s.positions[kHips] - goal.positions[kHips]).norm();
-    r.min_hip_error = std::min(r.min_hip_error, e);
-    r.final_hip_error = e;
-    if (verbose && f % 10 == 0)
-      std::printf("f %3d phase %d root (%.2f %.2f) yaw %.0f hips y %.2f d %.3f w %.2f act %.2f %.2f %.2f %.2f hip err %.3f contacts %.2f %.2f\n", f,
-                  static_cast<int>(in.phase), s.root.position.x(), s.root.position.z(), s.root.yaw * math::kRadToDeg, s.positions[kHips].y(),
-                  s.goal_distance, s.blend_weight, s.actions[0], s.actions[1], s.actions[2], s.actions[3], e, s.contacts[0], s.contacts[1]);
-  }
+sdk::ApproachResult Animate(const Models& m, const control::Goal& goal, std::span<const Vec3> cloud, const Vec3& start, float yaw,
+                            int frames, bool record) {
+  sdk::ApproachOptions options;
+  options.start = start;
+  options.start_yaw = yaw;
+  options.frames = frames;
+  options.record = record;
+  sdk::ApproachResult r;
+  const Status s = sdk::RunApproach(m.lnsm, goal, cloud, options, &r);
+  REQUIRE_MESSAGE(s.ok(), s.message);
   return r;
 }
 
@@ -150,7 +114,7 @@ struct RigCheck {
 };
 
 // Drives a host rig from a recorded run and measures it against the canonical frames.
-RigCheck DriveRig(const Skeleton& skeleton, const Run& run) {
+RigCheck DriveRig(const Skeleton& skeleton, const sdk::ApproachResult& run) {
   HostRig rig;
   const Status s = HostRig::Create(skeleton, {}, {}, &rig);
   REQUIRE_MESSAGE(s.ok(), s.message);
@@ -217,10 +181,11 @@ TEST_CASE("character loop: walks to a procedural chair and sits") {
   const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
   const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
   const Vec3 start = goal_root.position + 3.0f * goal_root.Facing();
-  const Run r = Animate(*m, goal, cloud, start, goal_root.yaw + math::kPi, 300, false);
-  MESSAGE("seated at frame " << r.seated_frame << ", hip error min " << r.min_hip_error << " final " << r.final_hip_error
-                              << ", skate " << (r.skate_frames ? r.skate_sum / r.skate_frames : 0.0f) << " m/s");
-  CHECK(r.seated_frame >= 0);
+  const sdk::ApproachResult r = Animate(*m, goal, cloud, start, goal_root.yaw + math::kPi, 300, false);
+  MESSAGE("seated at frame " << r.settled_frame << ", hip PE " << r.hip_pe << " m, final hip error " << r.final_hip_error
+                              << " m, skate " << r.MeanSkate() << " m/s");
+  CHECK(r.settled_frame >= 0);
+  CHECK(r.finite);
   CHECK(r.final_hip_error < 0.05f);
 }
 
@@ -232,7 +197,7 @@ TEST_CASE("character loop: Bandai and CMU host rigs keep every mapped bone's dir
   std::vector<Vec3> cloud;
   const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
   const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
-  const Run run = Animate(*m, goal, cloud, goal_root.position + 3.0f * goal_root.Facing(), goal_root.yaw + math::kPi, 300, false);
+  const sdk::ApproachResult run = Animate(*m, goal, cloud, goal_root.position + 3.0f * goal_root.Facing(), goal_root.yaw + math::kPi, 300, true);
   // Host rigs in metres: Bandai BVH is in cm, the CMU conversion in units of ~0.0575 m.
   std::vector<std::tuple<std::string, std::string, float>> rigs = {
       {"Bandai", test::SdkDataPath("motion/bandai/dataset-1_walk_normal_001.bvh"), 0.01f},
@@ -264,6 +229,46 @@ TEST_CASE("character loop: Bandai and CMU host rigs keep every mapped bone's dir
     CHECK(r.host_skate <= r.scale * r.canonical_skate * 1.15 + 0.005);
     CHECK(r.final_hip_error < 0.02f);  // seated where the canonical character sits
   }
+}
+
+}  // namespace roam
+
+namespace roam {
+
+TEST_CASE("character loop: bidirectional blending brings the hips onto the goal; without it they stay off") {
+  const Models* m = Shipped();
+  if (m == nullptr) return;
+  const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kChair, 5);
+  std::vector<Vec3> cloud;
+  const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
+  const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
+  sdk::ApproachOptions options;
+  options.start = goal_root.position + 2.5f * goal_root.Facing();
+  options.start_yaw = goal_root.yaw + math::kPi;
+  sdk::ApproachResult with, without;
+  REQUIRE(sdk::RunApproach(m->lnsm, goal, cloud, options, &with).ok());
+  options.bidirectional_blending = false;
+  REQUIRE(sdk::RunApproach(m->lnsm, goal, cloud, options, &without).ok());
+  MESSAGE("hip / hand / mean joint PE with blending " << 100 * with.hip_pe << " / " << 100 * with.hand_pe << " / " << 100 * with.avg_pe
+                                                      << " cm, without " << 100 * without.hip_pe << " / " << 100 * without.hand_pe << " / "
+                                                      << 100 * without.avg_pe << " cm");
+  CHECK(with.hip_pe < 0.05f);
+  CHECK(with.avg_pe < without.avg_pe);
+}
+
+TEST_CASE("character loop: lies down on a procedural sofa") {
+  const Models* m = Shipped();
+  if (m == nullptr) return;
+  const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kSofa3, 7);
+  std::vector<Vec3> cloud;
+  const control::Goal goal = SolveGoal(*m, seat, lnsm::kLie, &cloud);
+  const Vec3 start = Vec3(goal.positions[kHips].x(), 0.0f, goal.positions[kHips].z()) + Vec3(0.0f, 0.0f, 3.0f);
+  const sdk::ApproachResult r = Animate(*m, goal, cloud, start, math::kPi, 400, false);
+  MESSAGE("lying: approach at frame " << r.approach_frame << ", lying at " << r.settled_frame << ", hip PE " << 100 * r.hip_pe
+                                      << " cm, final hip error " << 100 * r.final_hip_error << " cm");
+  CHECK(r.finite);
+  CHECK(r.settled_frame >= 0);
+  CHECK(r.final_hip_error < 0.05f);
 }
 
 }  // namespace roam

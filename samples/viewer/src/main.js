@@ -184,6 +184,14 @@ async function main() {
   window.addEventListener('keydown', (e) => { if (e.code === 'Space' && e.target === document.body) { e.preventDefault(); setPlaying(!playing); } });
   setPlaying(playing);
   showFrame(0);
+  // index.html#frame=N opens paused on frame N (stills for reports: docs/animation.md).
+  const still = /(?:^#|&)frame=(\d+)/.exec(window.location.hash);
+  if (still && n > 0) {
+    const i = Math.min(+still[1], n - 1);
+    setPlaying(false);
+    poseAt(times[i]);
+    showFrame(i);
+  }
 
   window.addEventListener('resize', () => {
     camera.aspect = container.clientWidth / container.clientHeight;
