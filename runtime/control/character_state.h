@@ -65,6 +65,8 @@ struct CharacterState {
   float goal_distance = 0.0f;  // the last mean joint distance d to the goal (m)
   Goal goal;
   Control control;
+  bool holding = false;         // standing still, held at `hold`
+  Vec3 hold = Vec3::Zero();
   uint64_t frame = 0;
   CharacterState() {
     positions.fill(Vec3::Zero());

@@ -28,11 +28,13 @@ FutureKeys InverseFuture(const lnsm::RootFrame& goal_root, std::span<const float
 }
 
 constexpr float kStandingSlack = 0.06f;  // m the hips may rise above their rest height
+constexpr float kLowestStance = 0.9f;     // of the rest hip height, for an upright body
 
 float WrapAngle(float a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 // Turns (about the root) and moves the pose toward the control; `strength` scales both.
-void Steer(const StepSettings& settings, const Control& control, float strength, std::span<Vec3> positions,
+// `hold`: where a character told to stand still stays (null: nowhere in particular).
+void Steer(const StepSettings& settings, const Control& control, const Vec3* hold, float strength, std::span<Vec3> positions,
            std::span<Quat> rotations) {
   if (strength <= 0.0f) return;
   const lnsm::RootFrame root = lnsm::RootFrameFromPose(positions);
@@ -40,8 +42,9 @@ void Steer(const StepSettings& settings, const Control& control, float strength,
   const float max_yaw = settings.steer_max_yaw_rate / lnsm::kFrameRate;
   const float dyaw = strength * std::clamp(settings.steer_yaw_gain * WrapAngle(std::atan2(facing.x(), facing.z()) - root.yaw), -max_yaw, max_yaw);
   Vec3 move = Vec3::Zero();
-  if (control.has_target) {
-    const Vec3 to(control.target.x() - root.position.x(), 0.0f, control.target.z() - root.position.z());
+  if (control.has_target || hold != nullptr) {
+    const Vec3 target = control.has_target ? control.target : *hold;
+    const Vec3 to(target.x() - root.position.x(), 0.0f, target.z() - root.position.z());
     if (to.norm() < settings.steer_radius) {
       move = strength * settings.steer_position_gain * to;
       const float cap = settings.steer_max_speed / lnsm::kFrameRate;
@@ -82,14 +85,29 @@ bool Advance(const lnsm::DecodedOutput& out, std::span<const float> output, cons
   const std::array<Vec3, kJoints> previous = s->positions;
   PoseFitJob fit{target, axes, s->rotations, s->positions};
   if (!fit.Run()) return false;
-  Steer(settings, s->control, 1.0f - w, s->positions, s->rotations);
+  // Standing still means staying put: the idle also wanders (2 m in 30 s), so a character
+  // with no speed and no target is held where it stopped.
+  const bool still = !s->control.has_target && !WantsToMove(s->control, s->root);
+  if (still && !s->holding) s->hold = s->root.position;
+  s->holding = still;
+  Steer(settings, s->control, still ? &s->hold : nullptr, 1.0f - w, s->positions, s->rotations);
   // Grounding: no body stands taller than the skeleton's straight legs allow. Far outside its
   // data (fast random control) the network can drift the whole body upward; this caps the
   // hips there. Off while a goal is set (sitting and lying lift the body onto furniture).
-  const float tallest = CanonicalSkeleton().rest_offsets[kHips].y() + kStandingSlack;
+  const float rest_hips = CanonicalSkeleton().rest_offsets[kHips].y();
+  const float tallest = rest_hips + kStandingSlack;
   if (!goal.Active() && s->positions[kHips].y() > tallest) {
     const float down = s->positions[kHips].y() - tallest;
     for (Vec3& p : s->positions) p.y() -= down;
+  }
+  // Stance: the shipped network's idle sinks in closed loop (hips 0.96 -> 0.38 m over 30 s
+  // standing still, knees slowly bending), so an upright body with no goal is held at least
+  // kLowestStance of its rest hip height; the contact IK below keeps planted feet down.
+  const float upright = goal.Active() ? 0.0f : std::clamp(1.0f - s->actions[lnsm::kSit] - s->actions[lnsm::kLie], 0.0f, 1.0f);
+  const float lowest = kLowestStance * rest_hips;
+  if (upright > 0.0f && s->positions[kHips].y() < lowest) {
+    const float up = upright * (lowest - s->positions[kHips].y());
+    for (Vec3& p : s->positions) p.y() += up;
   }
   if (settings.foot_ik) {
     FootContactIkJob ik;

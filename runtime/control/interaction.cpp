@@ -134,7 +134,7 @@ uint32_t UpdateInteraction(Interaction* in, CharacterState* s) {
       c.action = lnsm::kIdle;
       c.speed = 0.0f;
       c.facing = in->approach_facing;
-      if (s->positions[kHips].y() > 0.9f * in->standing_hip_height && s->actions[lnsm::kIdle] > 0.8f) {
+      if (s->positions[kHips].y() > 0.85f * in->standing_hip_height && s->actions[lnsm::kIdle] > 0.7f) {
         events |= kEventStoodUp;
         in->phase = InteractionPhase::kNone;
       }

@@ -370,3 +370,146 @@ TEST_CASE("characters: a host rig (own names, extra joints, A-pose rest, 85 % si
   CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_UNSUPPORTED);
   roam_context_destroy(ctx);
 }
+
+namespace {
+struct CallbackLog {
+  int poses = 0;
+  uint32_t joints = 0;
+  bool finite = true;
+  std::vector<roam_character_event_type> events;
+};
+void OnPose(roam_character, const roam_pose* pose, void* user) {
+  auto* log = static_cast<CallbackLog*>(user);
+  ++log->poses;
+  log->joints = pose->joint_count;
+  for (uint32_t i = 0; i < 3 * pose->joint_count; ++i) log->finite = log->finite && std::isfinite(pose->model_positions[i]);
+}
+void OnAnyEvent(roam_character, roam_character_event_type type, uint64_t, void* user) {
+  static_cast<CallbackLog*>(user)->events.push_back(type);
+}
+}  // namespace
+
+TEST_CASE("characters: sit, stand up again, and every callback and event on the way") {
+  roam_context* ctx = Create();
+  const ChairGoal chair = SolveChair(ctx);
+  CallbackLog log;
+  roam_character_desc desc = roam_character_desc_default();
+  desc.position[2] = 3.0f;
+  desc.yaw = 3.14159265f;
+  desc.pose_callback = OnPose;
+  desc.event_callback = OnAnyEvent;
+  desc.user_data = &log;
+  roam_character c{};
+  REQUIRE(roam_character_create(ctx, &desc, &c) == ROAM_OK);
+  roam_interact_desc interact = roam_interact_desc_default();
+  interact.goal = &chair.goal;
+  REQUIRE(roam_character_interact(ctx, c, &interact) == ROAM_OK);
+  int calls = 0;
+  for (; calls < 300 && log.events.size() < 2; ++calls) REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+  REQUIRE(log.events.size() == 2);
+  CHECK(log.events[0] == ROAM_EVENT_REACHED_APPROACH);
+  CHECK(log.events[1] == ROAM_EVENT_SEATED);
+  CHECK(log.poses == calls);  // one pose callback per roam_step
+  CHECK(log.joints == static_cast<uint32_t>(kJoints));
+  CHECK(log.finite);
+  REQUIRE(roam_character_stand_up(ctx, c) == ROAM_OK);
+  roam_character_state state = roam_character_state_default();
+  int stood = -1;
+  for (int f = 0; f < 300 && stood < 0; ++f) {
+    REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+    if (log.events.back() == ROAM_EVENT_STOOD_UP) stood = f;
+  }
+  REQUIRE(roam_character_get_state(ctx, c, &state) == ROAM_OK);
+  MESSAGE("seated after " << calls << " steps; stood up " << stood << " frames after roam_character_stand_up, hips at " << state.hips[1] << " m");
+  CHECK(stood >= 0);
+  CHECK(state.mode == ROAM_CHARACTER_CONTROLLED);
+  CHECK(state.hips[1] > 0.8f);
+  roam_context_destroy(ctx);
+}
+
+TEST_CASE("characters: any host dt gives the network's frames, interpolated in between") {
+  roam_context* a = Create(1);
+  roam_context* b = Create(1);
+  const roam_character ca = Spawn(a, 0.0f, 0.0f, 0.0f), cb = Spawn(b, 0.0f, 0.0f, 0.0f);
+  roam_character_control walk = roam_character_control_default();
+  walk.move_direction[2] = 1.0f, walk.speed = 1.2f, walk.facing[2] = 1.0f;
+  REQUIRE(roam_character_set_control(a, ca, &walk) == ROAM_OK);
+  REQUIRE(roam_character_set_control(b, cb, &walk) == ROAM_OK);
+  Pose pa0, pa1, pb;
+  float worst_even = 0.0f, worst_mid = 0.0f;
+  for (int f = 0; f < 45; ++f) {
+    REQUIRE(roam_character_get_pose(a, ca, &pa0.view) == ROAM_OK);
+    REQUIRE(roam_step(a, kDt) == ROAM_OK);  // a: 30 Hz
+    REQUIRE(roam_character_get_pose(a, ca, &pa1.view) == ROAM_OK);
+    REQUIRE(roam_step(b, kDt / 2) == ROAM_OK);  // b: 60 Hz, half a frame
+    REQUIRE(roam_character_get_pose(b, cb, &pb.view) == ROAM_OK);
+    if (f > 0)  // b is half way from a's previous frame to... its own previous: the midpoint of a's last two frames
+      for (int i = 0; i < kJoints * 3; ++i) worst_mid = std::max(worst_mid, std::abs(pb.positions[i] - 0.5f * (pa0.positions[i] + pa1.positions[i])));
+    REQUIRE(roam_step(b, kDt / 2) == ROAM_OK);
+    REQUIRE(roam_character_get_pose(b, cb, &pb.view) == ROAM_OK);
+    for (int i = 0; i < kJoints * 3; ++i) worst_even = std::max(worst_even, std::abs(pb.positions[i] - pa1.positions[i]));
+  }
+  MESSAGE("60 Hz host vs 30 Hz host: whole frames differ by " << worst_even << " m, half frames from the midpoint by " << worst_mid << " m");
+  CHECK(worst_even < 1e-5f);
+  CHECK(worst_mid < 1e-5f);
+  roam_context_destroy(a);
+  roam_context_destroy(b);
+}
+
+TEST_CASE("characters: with an occupancy map the walk goes around a blocked strip") {
+  roam_context* ctx = Create(2);
+  const ChairGoal chair = SolveChair(ctx);
+  // 6 x 6 m at 10 cm; a wall 1.6 m wide at z = 1.4 between the start (0, 3) and the chair.
+  std::vector<uint8_t> cells(60 * 60, 0);
+  for (int i = 22; i < 38; ++i) cells[(14 + 30) * 60 + i] = 1;  // x -0.8 .. 0.8
+  roam_occupancy_map map{};
+  map.origin_x = -3.0f, map.origin_z = -3.0f, map.cell_size = 0.1f, map.width = 60, map.depth = 60;
+  map.cells = cells.data();
+  const roam_character c = Spawn(ctx, 0.0f, 3.0f, 3.14159265f);
+  roam_interact_desc interact = roam_interact_desc_default();
+  interact.goal = &chair.goal;
+  interact.map = &map;
+  REQUIRE(roam_character_interact(ctx, c, &interact) == ROAM_OK);
+  float closest = 1e9f;
+  roam_character_state state = roam_character_state_default();
+  for (int f = 0; f < 400; ++f) {
+    REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+    REQUIRE(roam_character_get_state(ctx, c, &state) == ROAM_OK);
+    const float x = state.root_position[0], z = state.root_position[2];
+    if (std::abs(z - 1.45f) < 0.1f) closest = std::min(closest, std::abs(x));  // crossing the wall's line
+  }
+  MESSAGE("crossed the wall's line at |x| >= " << closest << " m (wall half-width 0.8 m); final mode " << state.mode);
+  CHECK(closest > 0.8f);
+  CHECK(state.mode == ROAM_CHARACTER_HOLDING);
+  // A map with no way through (the wall across the whole room) is refused for a new walker.
+  for (int i = 0; i < 60; ++i) cells[(14 + 30) * 60 + i] = 1;
+  const roam_character walker = Spawn(ctx, 0.0f, 3.0f, 3.14159265f);
+  CHECK(roam_character_interact(ctx, walker, &interact) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(roam_context_last_error(ctx)).find("no free path") != std::string::npos);
+  map.cell_size = 0.0f;
+  CHECK(roam_character_interact(ctx, walker, &interact) == ROAM_ERROR_INVALID_ARGUMENT);
+  roam_context_destroy(ctx);
+}
+
+TEST_CASE("characters: standing still for 30 s stays standing, on the floor, where it was") {
+  roam_context* ctx = Create(1);
+  const roam_character c = Spawn(ctx, 1.0f, -2.0f, 0.5f);
+  Pose pose;
+  float lowest_hips = 1e9f, drift = 0.0f, worst_sole = 0.0f;
+  for (int f = 0; f < 900; ++f) {
+    REQUIRE(roam_step(ctx, kDt) == ROAM_OK);
+    REQUIRE(roam_character_get_pose(ctx, c, &pose.view) == ROAM_OK);
+    lowest_hips = std::min(lowest_hips, pose.view.root_translation[1]);
+    drift = std::max(drift, std::hypot(pose.view.root_translation[0] - 1.0f, pose.view.root_translation[2] + 2.0f));
+    // The lower sole: ankle minus its 8 cm rest height, or a toe joint, whichever is lowest.
+    float sole = 1e9f;
+    for (int ankle : {kLeftFoot, kRightFoot})
+      sole = std::min({sole, pose.positions[3 * ankle + 1] - 0.08f, pose.positions[3 * (ankle + 1) + 1], pose.positions[3 * (ankle + 2) + 1]});
+    if (f > 60) worst_sole = std::max(worst_sole, std::abs(sole));
+  }
+  MESSAGE("30 s idle: hips never below " << lowest_hips << " m, drifted at most " << drift << " m, lower sole within " << worst_sole << " m of the floor");
+  CHECK(lowest_hips > 0.85f);
+  CHECK(drift < 0.25f);
+  CHECK(worst_sole < 0.05f);
+  roam_context_destroy(ctx);
+}
