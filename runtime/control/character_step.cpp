@@ -30,8 +30,6 @@ FutureKeys InverseFuture(const lnsm::RootFrame& goal_root, std::span<const float
 constexpr float kStandingSlack = 0.06f;  // m the hips may rise above their rest height
 constexpr float kLowestStance = 0.9f;     // of the rest hip height, for an upright body
 
-float WrapAngle(float a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 // Turns (about the root) and moves the pose toward the control; `strength` scales both.
 // `hold`: where a character told to stand still stays (null: nowhere in particular).
 void Steer(const StepSettings& settings, const Control& control, const Vec3* hold, float strength, std::span<Vec3> positions,
@@ -40,7 +38,7 @@ void Steer(const StepSettings& settings, const Control& control, const Vec3* hol
   const lnsm::RootFrame root = lnsm::RootFrameFromPose(positions);
   const Vec3 facing = FlatUnit(control.facing, root.Facing());
   const float max_yaw = settings.steer_max_yaw_rate / lnsm::kFrameRate;
-  const float dyaw = strength * std::clamp(settings.steer_yaw_gain * WrapAngle(std::atan2(facing.x(), facing.z()) - root.yaw), -max_yaw, max_yaw);
+  const float dyaw = strength * std::clamp(settings.steer_yaw_gain * math::WrapAngle(std::atan2(facing.x(), facing.z()) - root.yaw), -max_yaw, max_yaw);
   Vec3 move = Vec3::Zero();
   if (control.has_target || hold != nullptr) {
     const Vec3 target = control.has_target ? control.target : *hold;

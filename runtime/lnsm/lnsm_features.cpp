@@ -2,17 +2,13 @@
 
 #include <cmath>
 
+#include "math/rotation.h"
+
 namespace roam::lnsm {
 namespace {
 
 using math::Quat;
 using math::Vec3;
-
-float WrapAngle(float a) {
-  a = std::fmod(a + math::kPi, 2.0f * math::kPi);
-  if (a < 0.0f) a += 2.0f * math::kPi;
-  return a - math::kPi;
-}
 
 float YawOf(const Vec3& facing) { return std::atan2(facing.x(), facing.z()); }
 
@@ -140,7 +136,7 @@ bool WriteOutput(const OutputTarget& t, std::span<float> out) {
   const Vec3 delta = t.root.ToLocal(t.next_root.position);
   o[kOutRootDelta] = delta.x();
   o[kOutRootDelta + 1] = delta.z();
-  o[kOutRootDelta + 2] = WrapAngle(t.next_root.yaw - t.root.yaw);
+  o[kOutRootDelta + 2] = math::WrapAngle(t.next_root.yaw - t.root.yaw);
   for (int j = 0; j < kJoints; ++j) {
     float* q = o + kOutPose + j * kJointFeatures;
     float now[kJointFeatures];
@@ -180,7 +176,7 @@ bool DecodeOutput(const RootFrame& root, const GoalView& goal, std::span<const f
   const float* o = output.data();
   out->next_root.position = root.ToWorld(Vec3(o[kOutRootDelta], 0.0f, o[kOutRootDelta + 1]));
   out->next_root.position.y() = 0.0f;
-  out->next_root.yaw = WrapAngle(root.yaw + o[kOutRootDelta + 2]);
+  out->next_root.yaw = math::WrapAngle(root.yaw + o[kOutRootDelta + 2]);
   const RootFrame& next = out->next_root;
   for (int j = 0; j < kJoints; ++j) {
     float q[kJointFeatures];

@@ -136,6 +136,12 @@ std::optional<Quat> RotationFromTwoVectors(const Vec3& a_from, const Vec3& b_fro
   return Quat(Mat3(*to * from->transpose())).normalized();
 }
 
+float WrapAngle(float a) {
+  a = std::fmod(a + kPi, 2.0f * kPi);
+  if (a < 0.0f) a += 2.0f * kPi;
+  return a - kPi;
+}
+
 Quat ShortestArc(const Vec3& from, const Vec3& to) { return Quat::FromTwoVectors(from, to).normalized(); }
 
 }  // namespace roam::math

@@ -41,6 +41,9 @@ Mat3 RightJacobian(const Vec3& v);
 // parallel to its a, returns nullopt (no twist information).
 std::optional<Quat> RotationFromTwoVectors(const Vec3& a_from, const Vec3& b_from, const Vec3& a_to,
                                            const Vec3& b_to);
+// An angle in radians brought into [-pi, pi).
+float WrapAngle(float radians);
+
 // Shortest-arc rotation taking direction `from` onto direction `to`.
 Quat ShortestArc(const Vec3& from, const Vec3& to);
 

@@ -4,7 +4,7 @@
 find_package(benchmark CONFIG REQUIRED)
 find_package(Threads REQUIRED)
 
-add_executable(roam_bench bench_ndf.cpp bench_goal.cpp bench_lnsm.cpp)
+add_executable(roam_bench bench_ndf.cpp bench_goal.cpp bench_lnsm.cpp bench_character.cpp)
 target_link_libraries(roam_bench PRIVATE roam_runtime roam benchmark::benchmark Threads::Threads)
 target_compile_definitions(roam_bench PRIVATE ROAM_SDK_DIR="${PROJECT_SOURCE_DIR}/sdk" ROAM_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_compile_options(roam_bench PRIVATE -Wall -Wextra)
@@ -18,3 +18,4 @@ endif()
 
 add_test(NAME bench.ndf_smoke COMMAND roam_bench --benchmark_filter=BM_NdfDescriptorGradient/1/ --benchmark_min_time=0.001)
 add_test(NAME bench.lnsm_smoke COMMAND roam_bench --benchmark_filter=BM_LnsmStep/1$ --benchmark_min_time=0.001)
+add_test(NAME bench.roam_step_smoke COMMAND roam_bench --benchmark_filter=BM_RoamStep/1$ --benchmark_min_time=0.001)
