@@ -104,6 +104,15 @@ set_tests_properties(host.goal PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*host_
 add_test(NAME host.goal_pose_json COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/check_pose_json.py
          ${CMAKE_CURRENT_BINARY_DIR}/output/host_pose.json 0.455 0.2)
 set_tests_properties(host.goal_pose_json PROPERTIES FIXTURES_REQUIRED host_pose)
+# roam_host animate: a character walks up to the test chair and sits; anim.json must follow
+# its schema and end on the goal.
+add_test(NAME host.animate COMMAND roam_host animate --object ${test_chair} --start 0.8,2.5 --frames 240
+         --out ${CMAKE_CURRENT_BINARY_DIR}/output/host_anim.json --gltf ${CMAKE_CURRENT_BINARY_DIR}/output/host_anim.gltf)
+set_tests_properties(host.animate PROPERTIES PASS_REGULAR_EXPRESSION "reached_approach.*seated.*wrote .*host_anim.json.*wrote .*host_anim.gltf"
+                     FIXTURES_SETUP host_anim)
+add_test(NAME host.animate_anim_json COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/host/check_anim_json.py
+         ${CMAKE_CURRENT_BINARY_DIR}/output/host_anim.json 240)
+set_tests_properties(host.animate_anim_json PROPERTIES FIXTURES_REQUIRED host_anim)
 add_test(NAME host.goal_bad_object COMMAND roam_host goal --object ${CMAKE_CURRENT_BINARY_DIR}/output/missing.obj
          --out ${CMAKE_CURRENT_BINARY_DIR}/output/never.json)
 set_tests_properties(host.goal_bad_object PROPERTIES WILL_FAIL TRUE)
