@@ -56,6 +56,24 @@ void Steer(const StepSettings& settings, const Control& control, const Vec3* hol
   }
 }
 
+// Grounding and stance for an upright body with no goal (sitting and lying lift the body
+// onto furniture, so neither acts while a goal is set):
+//  - no body stands taller than straight legs allow: far outside its data (fast random
+//    control) the network can drift the whole body upward, so the hips are capped;
+//  - the shipped network's idle sinks in closed loop (hips 0.96 -> 0.38 m over 30 s standing
+//    still, knees slowly bending), so the hips are held at least kLowestStance of their rest
+//    height. The contact IK after this keeps planted feet on the floor.
+void KeepStance(bool goal_active, const lnsm::ActionValues& actions, std::span<Vec3> positions) {
+  if (goal_active) return;
+  const float rest_hips = CanonicalSkeleton().rest_offsets[kHips].y();
+  float shift = 0.0f;
+  if (positions[kHips].y() > rest_hips + kStandingSlack) shift = rest_hips + kStandingSlack - positions[kHips].y();
+  const float upright = std::clamp(1.0f - actions[lnsm::kSit] - actions[lnsm::kLie], 0.0f, 1.0f);
+  if (positions[kHips].y() < kLowestStance * rest_hips) shift = upright * (kLowestStance * rest_hips - positions[kHips].y());
+  if (shift != 0.0f)
+    for (Vec3& p : positions) p.y() += shift;
+}
+
 bool Finite(const std::array<Vec3, kJoints>& p) {
   for (const Vec3& v : p)
     if (!v.allFinite()) return false;
@@ -89,24 +107,7 @@ bool Advance(const lnsm::DecodedOutput& out, std::span<const float> output, cons
   if (still && !s->holding) s->hold = s->root.position;
   s->holding = still;
   Steer(settings, s->control, still ? &s->hold : nullptr, 1.0f - w, s->positions, s->rotations);
-  // Grounding: no body stands taller than the skeleton's straight legs allow. Far outside its
-  // data (fast random control) the network can drift the whole body upward; this caps the
-  // hips there. Off while a goal is set (sitting and lying lift the body onto furniture).
-  const float rest_hips = CanonicalSkeleton().rest_offsets[kHips].y();
-  const float tallest = rest_hips + kStandingSlack;
-  if (!goal.Active() && s->positions[kHips].y() > tallest) {
-    const float down = s->positions[kHips].y() - tallest;
-    for (Vec3& p : s->positions) p.y() -= down;
-  }
-  // Stance: the shipped network's idle sinks in closed loop (hips 0.96 -> 0.38 m over 30 s
-  // standing still, knees slowly bending), so an upright body with no goal is held at least
-  // kLowestStance of its rest hip height; the contact IK below keeps planted feet down.
-  const float upright = goal.Active() ? 0.0f : std::clamp(1.0f - s->actions[lnsm::kSit] - s->actions[lnsm::kLie], 0.0f, 1.0f);
-  const float lowest = kLowestStance * rest_hips;
-  if (upright > 0.0f && s->positions[kHips].y() < lowest) {
-    const float up = upright * (lowest - s->positions[kHips].y());
-    for (Vec3& p : s->positions) p.y() += up;
-  }
+  KeepStance(goal.Active(), s->actions, s->positions);
   if (settings.foot_ik) {
     FootContactIkJob ik;
     ik.contacts = out.contacts;
