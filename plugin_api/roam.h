@@ -550,20 +550,27 @@ static inline roam_character_state roam_character_state_default(void) {
 }
 
 /* Creates a character standing at desc->position. ROAM_ERROR_UNSUPPORTED when the bundle has
- * no motion network, ROAM_ERROR_CAPACITY when max_characters are alive. The context's thread. */
+ * no motion network, ROAM_ERROR_CAPACITY when max_characters are alive, ROAM_ERROR_INVALID_ARGUMENT
+ * for a bad host skeleton (with the reason). The context's thread. */
 ROAM_API roam_result roam_character_create(roam_context* context, const roam_character_desc* desc,
                                            roam_character* out_character);
+/* Destroys a character; a stale handle returns ROAM_ERROR_INVALID_HANDLE. The context's thread. */
 ROAM_API roam_result roam_character_destroy(roam_context* context, roam_character character);
-/* The context's thread, for these five: */
+/* Low-level control, taking effect at the next network frame; ends any interaction. The
+ * context's thread. */
 ROAM_API roam_result roam_character_set_control(roam_context* context, roam_character character,
                                                 const roam_character_control* control);
-/* The goal pose a SIT / LIE control blends toward; NULL clears it. */
+/* The goal pose a SIT / LIE control blends toward; NULL clears it. The context's thread. */
 ROAM_API roam_result roam_character_set_goal(roam_context* context, roam_character character,
                                              const roam_goal_result* goal);
+/* High level: walk to the goal, turn, sit or lie (docs/animation.md §5). ROAM_ERROR_INVALID_ARGUMENT
+ * for an unfinished goal or a map with no free path. The context's thread. */
 ROAM_API roam_result roam_character_interact(roam_context* context, roam_character character,
                                              const roam_interact_desc* desc);
-/* Leaves a seat (only while settling or holding; ROAM_ERROR_INVALID_ARGUMENT otherwise). */
+/* Leaves a seat (only while settling or holding; ROAM_ERROR_INVALID_ARGUMENT otherwise). The
+ * context's thread. */
 ROAM_API roam_result roam_character_stand_up(roam_context* context, roam_character character);
+/* What the character is doing (mode, root, contacts, blend weight). The context's thread. */
 ROAM_API roam_result roam_character_get_state(roam_context* context, roam_character character,
                                               roam_character_state* out_state);
 
@@ -575,7 +582,8 @@ ROAM_API roam_result roam_character_get_state(roam_context* context, roam_charac
 ROAM_API roam_result roam_step(roam_context* context, float dt);
 /* The character's pose at the time of the last roam_step (interpolated): on the canonical
  * skeleton, or on the host skeleton when the character has one (joint_count = its joints;
- * ROAM_ERROR_BUFFER_TOO_SMALL when joint_capacity is below that). Pose callbacks get the same. */
+ * ROAM_ERROR_BUFFER_TOO_SMALL when joint_capacity is below that). Pose callbacks get the same.
+ * The context's thread. */
 ROAM_API roam_result roam_character_get_pose(roam_context* context, roam_character character, roam_pose* out_pose);
 
 #ifdef __cplusplus
