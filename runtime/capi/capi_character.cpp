@@ -25,10 +25,14 @@ roam_result NoAnimation(roam_context* ctx, const char* function) {
                    std::string(function) + ": the bundle has no motion network (model kind \"lnsm\")");
 }
 
-StoredCharacter* Lookup(roam_context* ctx, roam_character c, roam_result* error) {
-  StoredCharacter* stored = ctx->characters.Get(c.id);
-  if (stored == nullptr) *error = StaleHandle(ctx, "roam_character", c.id);
-  return stored;
+// Guarded() plus the handle check every per-character function starts with.
+template <typename Body>
+roam_result WithCharacter(roam_context* ctx, const char* function, roam_character character, Body&& body) {
+  return Guarded(ctx, function, [&]() -> roam_result {
+    StoredCharacter* c = ctx->characters.Get(character.id);
+    if (c == nullptr) return StaleHandle(ctx, "roam_character", character.id);
+    return body(c);
+  });
 }
 
 // A goal result as the runtime's goal: world joints and the action.
@@ -61,40 +65,31 @@ void Show(StoredCharacter* c, float alpha) {
   }
 }
 
-void FillHostPose(const HostCharacter& h, roam_pose* pose) {
-  const uint32_t n = static_cast<uint32_t>(h.rig.JointCount());
+// Copies local rotations and model positions (one per joint) into a caller pose.
+void WritePose(std::span<const Quat> local, std::span<const Vec3> positions, roam_pose* pose) {
+  const uint32_t n = static_cast<uint32_t>(positions.size());
   pose->joint_count = n;
-  for (int i = 0; i < 3; ++i) pose->root_translation[i] = h.positions[0][i];
+  for (int i = 0; i < 3; ++i) pose->root_translation[i] = positions[0][i];
   for (uint32_t j = 0; j < n && j < pose->joint_capacity; ++j) {
-    if (pose->local_rotations) {
-      float* q = pose->local_rotations + 4 * j;
-      q[0] = h.local[j].x(), q[1] = h.local[j].y(), q[2] = h.local[j].z(), q[3] = h.local[j].w();
-    }
-    if (pose->model_positions) {
-      for (int i = 0; i < 3; ++i) pose->model_positions[3 * j + i] = h.positions[j][i];
-    }
-  }
-}
-
-void FillPose(const StoredCharacter& c, roam_pose* pose) {
-  if (c.host) {
-    FillHostPose(*c.host, pose);
-    return;
-  }
-  std::array<Quat, kCanonicalJointCount> local;
-  control::LocalFromWorld(c.shown_rotations, local);
-  const uint32_t n = std::min<uint32_t>(pose->joint_capacity, kCanonicalJointCount);
-  pose->joint_count = kCanonicalJointCount;
-  for (int i = 0; i < 3; ++i) pose->root_translation[i] = c.shown_positions[kHips][i];
-  for (uint32_t j = 0; j < n; ++j) {
     if (pose->local_rotations) {
       float* q = pose->local_rotations + 4 * j;
       q[0] = local[j].x(), q[1] = local[j].y(), q[2] = local[j].z(), q[3] = local[j].w();
     }
     if (pose->model_positions) {
-      for (int i = 0; i < 3; ++i) pose->model_positions[3 * j + i] = c.shown_positions[j][i];
+      for (int i = 0; i < 3; ++i) pose->model_positions[3 * j + i] = positions[j][i];
     }
   }
+}
+
+// The pose the host sees: on its rig when it has one, else on the canonical skeleton.
+void FillPose(const StoredCharacter& c, roam_pose* pose) {
+  if (c.host) {
+    WritePose(c.host->local, c.host->positions, pose);
+    return;
+  }
+  std::array<Quat, kCanonicalJointCount> local;
+  control::LocalFromWorld(c.shown_rotations, local);
+  WritePose(local, c.shown_positions, pose);
 }
 
 void FireEvents(StoredCharacter* c, uint32_t events) {
@@ -134,9 +129,10 @@ bool StepFrame(roam_context* ctx) {
     a.batch_owners.push_back(&c);
   });
   if (a.batch.empty()) return true;
-  std::array<uint32_t, 1024> events{};
+  std::vector<uint32_t>& events = a.events;  // sized for every slot: no allocation
   for (size_t i = 0; i < a.batch_owners.size(); ++i) {
     StoredCharacter* c = a.batch_owners[i];
+    events[i] = 0;
     if (c->interacting) {
       events[i] = control::UpdateInteraction(&c->interaction, &c->state);
       if (c->interaction.phase == control::InteractionPhase::kNone) c->interacting = false;
@@ -192,6 +188,7 @@ Status PrepareAnimation(uint32_t max_characters, Animation* a) {
   ROAM_RETURN_IF_ERROR(a->buffers.Allocate(a->model, static_cast<int>(max_characters)));
   a->batch.reserve(max_characters);
   a->batch_owners.reserve(max_characters);
+  a->events.assign(max_characters, 0);
   return Status::Ok();
 }
 
@@ -247,10 +244,7 @@ ROAM_API roam_result roam_character_destroy(roam_context* ctx, roam_character ch
 }
 
 ROAM_API roam_result roam_character_set_control(roam_context* ctx, roam_character character, const roam_character_control* control) {
-  return Guarded(ctx, "roam_character_set_control", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_set_control", character, [&](StoredCharacter* c) -> roam_result {
     if (roam_result r = roam::capi::CheckStruct(ctx, control, control ? control->struct_size : 0, sizeof(roam_character_control), "control"); r) return r;
     if (!roam::capi::Finite3(control->move_direction) || !roam::capi::Finite3(control->facing) || !std::isfinite(control->speed) ||
         control->speed < 0.0f || control->speed > 3.0f)
@@ -270,10 +264,7 @@ ROAM_API roam_result roam_character_set_control(roam_context* ctx, roam_characte
 }
 
 ROAM_API roam_result roam_character_set_goal(roam_context* ctx, roam_character character, const roam_goal_result* goal) {
-  return Guarded(ctx, "roam_character_set_goal", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_set_goal", character, [&](StoredCharacter* c) -> roam_result {
     if (goal == nullptr) {
       c->state.goal.active = false;
       return ROAM_OK;
@@ -286,10 +277,7 @@ ROAM_API roam_result roam_character_set_goal(roam_context* ctx, roam_character c
 }
 
 ROAM_API roam_result roam_character_interact(roam_context* ctx, roam_character character, const roam_interact_desc* desc) {
-  return Guarded(ctx, "roam_character_interact", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_interact", character, [&](StoredCharacter* c) -> roam_result {
     if (roam_result r = roam::capi::CheckStruct(ctx, desc, desc ? desc->struct_size : 0, sizeof(roam_interact_desc), "desc"); r) return r;
     roam::control::Goal goal;
     if (roam_result r = roam::capi::GoalFromResult(ctx, desc->goal, &goal); r) return r;
@@ -321,10 +309,7 @@ ROAM_API roam_result roam_character_interact(roam_context* ctx, roam_character c
 }
 
 ROAM_API roam_result roam_character_stand_up(roam_context* ctx, roam_character character) {
-  return Guarded(ctx, "roam_character_stand_up", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_stand_up", character, [&](StoredCharacter* c) -> roam_result {
     const auto phase = c->interaction.phase;
     if (!c->interacting || (phase != roam::control::InteractionPhase::kSettle && phase != roam::control::InteractionPhase::kHolding))
       return Invalid(ctx, "roam_character_stand_up: the character is not sitting or lying (call roam_character_interact first)");
@@ -334,10 +319,7 @@ ROAM_API roam_result roam_character_stand_up(roam_context* ctx, roam_character c
 }
 
 ROAM_API roam_result roam_character_get_state(roam_context* ctx, roam_character character, roam_character_state* out) {
-  return Guarded(ctx, "roam_character_get_state", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_get_state", character, [&](StoredCharacter* c) -> roam_result {
     if (roam_result r = roam::capi::CheckStruct(ctx, out, out ? out->struct_size : 0, sizeof(roam_character_state), "out_state"); r) return r;
     const roam::control::CharacterState& s = c->state;
     out->mode = roam::capi::ModeOf(*c);
@@ -382,10 +364,7 @@ ROAM_API roam_result roam_step(roam_context* ctx, float dt) {
 }
 
 ROAM_API roam_result roam_character_get_pose(roam_context* ctx, roam_character character, roam_pose* out_pose) {
-  return Guarded(ctx, "roam_character_get_pose", [&]() -> roam_result {
-    roam_result error = ROAM_OK;
-    StoredCharacter* c = roam::capi::Lookup(ctx, character, &error);
-    if (c == nullptr) return error;
+  return roam::capi::WithCharacter(ctx, "roam_character_get_pose", character, [&](StoredCharacter* c) -> roam_result {
     if (roam_result r = roam::capi::CheckStruct(ctx, out_pose, out_pose ? out_pose->struct_size : 0, sizeof(roam_pose), "out_pose"); r) return r;
     const uint32_t joints = c->host ? static_cast<uint32_t>(c->host->rig.JointCount()) : static_cast<uint32_t>(roam::kCanonicalJointCount);
     if (out_pose->joint_capacity < joints)

@@ -73,6 +73,7 @@ struct Animation {
   control::CharacterStepBuffers buffers;
   std::vector<control::CharacterState*> batch;  // capacity max_characters, filled per frame
   std::vector<StoredCharacter*> batch_owners;
+  std::vector<uint32_t> events;                 // per batch entry, this frame's interaction events
   float accumulator = 0.0f;                     // seconds not yet stepped
 };
 
