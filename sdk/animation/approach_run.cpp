@@ -7,6 +7,15 @@ namespace roam::sdk {
 
 using math::Vec3;
 
+control::Goal GoalFromPose(const gps::SpdPose& pose, lnsm::Action action) {
+  control::Goal goal;
+  goal.active = true;
+  goal.action = action;
+  std::array<math::Quat, kCanonicalJointCount> local;
+  gps::SpdPoseForwardKinematics(pose, local, goal.rotations, goal.positions);
+  return goal;
+}
+
 Status RunApproach(const lnsm::LnsmModel& model, const control::Goal& goal, std::span<const Vec3> object_points,
                    const ApproachOptions& options, ApproachResult* out) {
   *out = ApproachResult{};

@@ -9,6 +9,7 @@
 
 #include "control/character_step.h"
 #include "control/interaction.h"
+#include "gps/spd_energy.h"
 
 namespace roam::sdk {
 
@@ -38,6 +39,9 @@ struct ApproachResult {
   std::vector<ApproachFrame> frames;                     // when options.record
   double MeanSkate() const { return skate_frames ? skate_sum / skate_frames : 0.0; }
 };
+
+// The runtime's goal (world joints and rotations, active) from a solved goal pose.
+control::Goal GoalFromPose(const gps::SpdPose& pose, lnsm::Action action);
 
 // `object_points`: the object's cloud (the lying side). The character starts standing.
 Status RunApproach(const lnsm::LnsmModel& model, const control::Goal& goal, std::span<const math::Vec3> object_points,

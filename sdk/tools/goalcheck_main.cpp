@@ -253,12 +253,8 @@ int main(int argc, char** argv) {
                    reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos, m.torso_up,
                    result.energy, result.iterations, ms);
     }
+    const control::Goal goal = GoalFromPose(result.pose, action == "lie" ? lnsm::kLie : lnsm::kSit);
     for (int k = 0; k < animate_starts; ++k) {
-      control::Goal goal;
-      goal.active = true;
-      goal.action = action == "lie" ? lnsm::kLie : lnsm::kSit;
-      std::array<math::Quat, kCanonicalJointCount> local;
-      gps::SpdPoseForwardKinematics(result.pose, local, goal.rotations, goal.positions);
       Xoshiro256 rng(Xoshiro256::Derive(NameSeed(seat.name), 1000 + k));
       const float distance = rng.Uniform(2.0f, 4.0f), azimuth = rng.Uniform(-90.0f, 90.0f), off = rng.Uniform(-30.0f, 30.0f);
       const Vec3 hips(goal.positions[kHips].x(), 0.0f, goal.positions[kHips].z());

@@ -65,13 +65,8 @@ control::Goal SolveGoal(const Models& m, const sdk::GeneratedSeat& seat, lnsm::A
   gps::SpdEnergy energy;
   gps::GoalResult result;
   REQUIRE(gps::SolveGoalPose(m.ndf, refs, latent, cloud.points, gps::DefaultGoalOptions(), &energy, &result).ok());
-  control::Goal goal;
-  goal.active = true;
-  goal.action = action;
-  std::array<Quat, kCanonicalJointCount> local;
-  gps::SpdPoseForwardKinematics(result.pose, local, goal.rotations, goal.positions);
   *cloud_out = cloud.points;
-  return goal;
+  return sdk::GoalFromPose(result.pose, action);
 }
 
 using Frame = sdk::ApproachFrame;
@@ -173,15 +168,23 @@ RigCheck DriveRig(const Skeleton& skeleton, const sdk::ApproachResult& run) {
 
 }  // namespace
 
+// One recorded walk-up-and-sit on procedural chair 3 from 3 m in front, facing it: solved
+// and stepped once, read by the tests below.
+const sdk::ApproachResult& ChairRun(const Models& m) {
+  static const sdk::ApproachResult run = [&] {
+    const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kChair, 3);
+    std::vector<Vec3> cloud;
+    const control::Goal goal = SolveGoal(m, seat, lnsm::kSit, &cloud);
+    const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
+    return Animate(m, goal, cloud, goal_root.position + 3.0f * goal_root.Facing(), goal_root.yaw + math::kPi, 300, true);
+  }();
+  return run;
+}
+
 TEST_CASE("character loop: walks to a procedural chair and sits") {
   const Models* m = Shipped();
   if (m == nullptr) return;
-  const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kChair, 3);
-  std::vector<Vec3> cloud;
-  const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
-  const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
-  const Vec3 start = goal_root.position + 3.0f * goal_root.Facing();
-  const sdk::ApproachResult r = Animate(*m, goal, cloud, start, goal_root.yaw + math::kPi, 300, false);
+  const sdk::ApproachResult& r = ChairRun(*m);
   MESSAGE("seated at frame " << r.settled_frame << ", hip PE " << r.hip_pe << " m, final hip error " << r.final_hip_error
                               << " m, skate " << r.MeanSkate() << " m/s");
   CHECK(r.settled_frame >= 0);
@@ -193,11 +196,7 @@ TEST_CASE("character loop: walks to a procedural chair and sits") {
 TEST_CASE("character loop: Bandai and CMU host rigs keep every mapped bone's direction and their feet planted") {
   const Models* m = Shipped();
   if (m == nullptr) return;
-  const sdk::GeneratedSeat seat = sdk::GenerateSeat(sdk::SeatCategory::kChair, 3);
-  std::vector<Vec3> cloud;
-  const control::Goal goal = SolveGoal(*m, seat, lnsm::kSit, &cloud);
-  const lnsm::RootFrame goal_root = lnsm::RootFrameFromPose(goal.positions);
-  const sdk::ApproachResult run = Animate(*m, goal, cloud, goal_root.position + 3.0f * goal_root.Facing(), goal_root.yaw + math::kPi, 300, true);
+  const sdk::ApproachResult& run = ChairRun(*m);
   // Host rigs in metres: Bandai BVH is in cm, the CMU conversion in units of ~0.0575 m.
   std::vector<std::tuple<std::string, std::string, float>> rigs = {
       {"Bandai", test::SdkDataPath("motion/bandai/dataset-1_walk_normal_001.bvh"), 0.01f},
