@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libflatbuffers-dev flatbuffers-compiler doctest-dev
-  libbenchmark-dev libbullet-dev libtorch-dev libopenblas0-openmp python3-numpy
+  libbenchmark-dev libbullet-dev libtorch-dev libopenblas0-openmp python3-numpy python3-matplotlib
   chromium nodejs npm ca-certificates
 )
 

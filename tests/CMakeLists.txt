@@ -40,7 +40,7 @@ doctest_discover_tests(roam_abi_tests)
 file(GLOB sdk_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sdk/*.cpp)
 if(sdk_test_sources AND TARGET roam_sdk_seats)
   add_executable(roam_sdk_tests ${sdk_test_sources} ${CMAKE_CURRENT_SOURCE_DIR}/unit/main.cpp)
-  target_link_libraries(roam_sdk_tests PRIVATE roam_sdk_seats roam_sdk_motiondb roam_sdk_animation doctest::doctest)
+  target_link_libraries(roam_sdk_tests PRIVATE roam_sdk_seats roam_sdk_motiondb roam_sdk_animation roam_sdk_eval doctest::doctest)
   target_include_directories(roam_sdk_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/unit)
   target_compile_definitions(roam_sdk_tests PRIVATE ${roam_test_paths})
   doctest_discover_tests(roam_sdk_tests)
@@ -116,3 +116,20 @@ set_tests_properties(host.animate_anim_json PROPERTIES FIXTURES_REQUIRED host_an
 add_test(NAME host.goal_bad_object COMMAND roam_host goal --object ${CMAKE_CURRENT_BINARY_DIR}/output/missing.obj
          --out ${CMAKE_CURRENT_BINARY_DIR}/output/never.json)
 set_tests_properties(host.goal_bad_object PROPERTIES WILL_FAIL TRUE)
+
+# The evaluation suite's quick mode (docs/results.md): 3 procedural seats and the bundled
+# chair, every ablation, Goal PE, shape change and rotation, then its files are checked.
+if(TARGET roam-eval)
+  add_test(NAME eval.quick COMMAND roam-eval --bundle ${PROJECT_SOURCE_DIR}/sdk/models/roam_default.roam --quick
+           --seats ${PROJECT_SOURCE_DIR}/sdk/data/seats --out ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick)
+  set_tests_properties(eval.quick PROPERTIES PASS_REGULAR_EXPRESSION "full +plausible.*Goal PE blending.*object rotation.*wrote .*results.md"
+                       TIMEOUT 600 FIXTURES_SETUP eval_quick)
+  add_test(NAME eval.quick_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_eval_outputs.py
+           ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick 4 1)
+  set_tests_properties(eval.quick_outputs PROPERTIES FIXTURES_REQUIRED eval_quick)
+endif()
+if(TARGET roam-eval)
+  add_test(NAME eval.bad_bundle COMMAND roam-eval --bundle ${CMAKE_CURRENT_BINARY_DIR}/output/missing.roam --quick
+           --out ${CMAKE_CURRENT_BINARY_DIR}/output/eval_never)
+  set_tests_properties(eval.bad_bundle PROPERTIES WILL_FAIL TRUE)
+endif()

@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "gps/body_capsules.h"
 #include "math/rotation.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -24,29 +25,19 @@ bool Finite(const SpdPose& pose) {
   return true;
 }
 
-// Capsule radii of the canonical body per joint (metres, a 1.75 m adult): the pelvis and
-// torso are thick, the limbs thinner. The three tips have none (fingertips and the top of
-// the head may rest on a surface).
-constexpr std::array<float, kCanonicalJointCount> kBodyRadius = {
-    0.10f, 0.09f, 0.09f, 0.09f, 0.05f, 0.09f, 0.0f,     // hips, spine ×3, neck, head, head end
-    0.05f, 0.045f, 0.04f, 0.035f, 0.0f,                  // left shoulder, arm, forearm, hand, hand end
-    0.05f, 0.045f, 0.04f, 0.035f, 0.0f,                  // right
-    0.08f, 0.05f, 0.04f, 0.03f, 0.02f,                   // left up leg (hip joint), knee, ankle, toe base, toe end
-    0.08f, 0.05f, 0.04f, 0.03f, 0.02f};                  // right
-
-// E_c: the body as capsules, sampled at every joint and every bone's midpoint with the radii
-// above (× scale); each obstacle point closer than a sample's radius adds (r − d)².
+// E_c: the body as capsules (gps/body_capsules.h), sampled at every joint and every bone's
+// midpoint (radii × scale); each obstacle point closer than a sample's radius adds (r − d)².
 // Gradients go into position_gradients.
 float BodyClearancePenalty(std::span<const math::Vec3> positions, std::span<const math::Vec3> obstacle, float scale, float weight,
                            std::span<math::Vec3> position_gradients) {
   const Skeleton& skeleton = CanonicalSkeleton();
   float penalty = 0.0f;
   for (int j = 0; j < kCanonicalJointCount; ++j) {
-    if (kBodyRadius[j] == 0.0f) continue;
+    if (kCanonicalBodyRadius[j] == 0.0f) continue;
     const int parent = skeleton.parents[j];
     for (int sample = 0; sample < (parent >= 0 ? 2 : 1); ++sample) {
       const math::Vec3 c = sample == 0 ? positions[j] : math::Vec3(0.5f * (positions[j] + positions[parent]));
-      const float radius = scale * (sample == 0 ? kBodyRadius[j] : 0.5f * (kBodyRadius[j] + kBodyRadius[parent]));
+      const float radius = scale * (sample == 0 ? kCanonicalBodyRadius[j] : 0.5f * (kCanonicalBodyRadius[j] + kCanonicalBodyRadius[parent]));
       const float r2 = radius * radius;
       math::Vec3 g = math::Vec3::Zero();
       for (const math::Vec3& x : obstacle) {

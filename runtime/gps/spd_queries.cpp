@@ -24,8 +24,10 @@ Status BuildSpdQueries(const Skeleton& skeleton, const SpdQueryOptions& options,
     return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "BuildSpdQueries: the skeleton is not the canonical one (docs/skeleton.md)");
   }
   if (options.samples_per_group < 1) return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "BuildSpdQueries: samples_per_group must be >= 1");
-  if (!(options.sigma >= 0.0f) || !std::isfinite(options.sigma) || !(ndf_scale > 0.0f) || !std::isfinite(ndf_scale)) {
-    return Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "BuildSpdQueries: sigma must be finite and >= 0, ndf_scale finite and > 0");
+  if (!(options.sigma >= 0.0f) || !std::isfinite(options.sigma) || !(ndf_scale > 0.0f) || !std::isfinite(ndf_scale) ||
+      !(options.centre_jitter >= 0.0f) || !std::isfinite(options.centre_jitter)) {
+    return Status::Error(ROAM_ERROR_INVALID_ARGUMENT,
+                         "BuildSpdQueries: sigma and centre_jitter must be finite and >= 0, ndf_scale finite and > 0");
   }
   const float sigma = options.sigma * ndf_scale;
   Xoshiro256 rng(options.seed);
@@ -38,14 +40,24 @@ Status BuildSpdQueries(const Skeleton& skeleton, const SpdQueryOptions& options,
     const float z = rng.Gaussian();
     return sigma * math::Vec3(x, y, z);
   };
+  Xoshiro256 jitter_rng(options.seed ^ 0x9e3779b97f4a7c15ull);
+  const float jitter = options.centre_jitter * ndf_scale;
+  auto centre_offset = [&]() -> math::Vec3 {
+    if (jitter == 0.0f) return math::Vec3::Zero();
+    const float x = jitter_rng.Gaussian();
+    const float y = jitter_rng.Gaussian();
+    const float z = jitter_rng.Gaussian();
+    return jitter * math::Vec3(x, y, z);
+  };
   out->clear();
   const int n = skeleton.JointCount();
   for (int j = 0; j < n; ++j) {
-    for (int s = 0; s < options.samples_per_group; ++s) out->push_back({j, sample(), j});
+    const math::Vec3 centre = centre_offset();
+    for (int s = 0; s < options.samples_per_group; ++s) out->push_back({j, centre + sample(), j});
   }
-  for (int l = 0; l < kSpdLimbCount; ++l) {
+  for (int l = 0; l < kSpdLimbCount && options.limb_midpoints; ++l) {
     // The bone proximal -> distal is the distal joint's rest offset in the proximal frame.
-    const math::Vec3 middle = 0.5f * skeleton.rest_offsets[kLimbs[l].distal];
+    const math::Vec3 middle = 0.5f * skeleton.rest_offsets[kLimbs[l].distal] + centre_offset();
     for (int s = 0; s < options.samples_per_group; ++s) out->push_back({kLimbs[l].proximal, middle + sample(), n + l});
   }
   return Status::Ok();

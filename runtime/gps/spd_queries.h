@@ -30,6 +30,13 @@ struct SpdQueryOptions {
   int samples_per_group = 2;
   float sigma = 0.025f;        // standard deviation in NDF normalised units (paper: 0.025)
   uint64_t seed = 1;
+  // The supplementary's query-sampling ablation (docs/results.md): false keeps only the
+  // joint groups ("joint sampling"); the default adds the 8 limb midpoints ("bone sampling").
+  bool limb_midpoints = true;
+  // "Perturbation sampling": each group's samples are centred on its joint or midpoint moved
+  // by one Gaussian offset of this standard deviation (NDF units), drawn once per group from
+  // its own stream, so 0 leaves the default queries bit for bit as they were.
+  float centre_jitter = 0.0f;
 };
 
 // Draws the query set for the canonical skeleton. `ndf_scale` converts the NDF's units to
@@ -37,7 +44,7 @@ struct SpdQueryOptions {
 // as in the paper. Offsets are drawn in each joint's local frame (an isotropic Gaussian is
 // the same in any frame); a limb midpoint's samples are centred half-way along the bone.
 // ROAM_ERROR_INVALID_ARGUMENT for a skeleton that is not the canonical one, a count < 1, or
-// a non-finite or negative σ or scale. Deterministic for a given seed.
+// a non-finite or negative σ, jitter or scale. Deterministic for a given seed.
 Status BuildSpdQueries(const Skeleton& skeleton, const SpdQueryOptions& options, float ndf_scale, std::vector<SpdQuery>* out);
 
 // World positions of the queries for a pose (world rotations and positions from FK).

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/random.h"
+#include "math/rotation.h"
+
 namespace roam::sdk {
 
 using math::Vec3;
@@ -14,6 +17,18 @@ control::Goal GoalFromPose(const gps::SpdPose& pose, lnsm::Action action) {
   std::array<math::Quat, kCanonicalJointCount> local;
   gps::SpdPoseForwardKinematics(pose, local, goal.rotations, goal.positions);
   return goal;
+}
+
+ApproachStart DrawApproachStart(const control::Goal& goal, const Vec3& front, uint64_t seed) {
+  Xoshiro256 rng(seed);
+  ApproachStart a;
+  a.distance = rng.Uniform(2.0f, 4.0f);
+  a.azimuth_deg = rng.Uniform(-90.0f, 90.0f);
+  a.facing_off_deg = rng.Uniform(-30.0f, 30.0f);
+  const Vec3 hips(goal.positions[kHips].x(), 0.0f, goal.positions[kHips].z());
+  a.position = hips + a.distance * (Eigen::AngleAxisf(a.azimuth_deg * math::kDegToRad, Vec3::UnitY()) * front);
+  a.yaw = std::atan2(hips.x() - a.position.x(), hips.z() - a.position.z()) + a.facing_off_deg * math::kDegToRad;
+  return a;
 }
 
 Status RunApproach(const lnsm::LnsmModel& model, const control::Goal& goal, std::span<const Vec3> object_points,

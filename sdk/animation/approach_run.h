@@ -43,6 +43,15 @@ struct ApproachResult {
 // The runtime's goal (world joints and rotations, active) from a solved goal pose.
 control::Goal GoalFromPose(const gps::SpdPose& pose, lnsm::Action action);
 
+// The paper's Goal PE start (§4 "Goal Distance Error"): 2–4 m from the goal's hips, at an
+// azimuth within ±90° of the seat's `front`, facing the hips ±30°. Drawn from `seed`.
+struct ApproachStart {
+  float distance = 0.0f, azimuth_deg = 0.0f, facing_off_deg = 0.0f;
+  math::Vec3 position = math::Vec3::Zero();  // floor
+  float yaw = 0.0f;
+};
+ApproachStart DrawApproachStart(const control::Goal& goal, const math::Vec3& front, uint64_t seed);
+
 // `object_points`: the object's cloud (the lying side). The character starts standing.
 Status RunApproach(const lnsm::LnsmModel& model, const control::Goal& goal, std::span<const math::Vec3> object_points,
                    const ApproachOptions& options, ApproachResult* out);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gps/body_capsules.h"
 #include "math/rotation.h"
 #include "skeleton/forward_kinematics.h"
 
@@ -56,6 +57,17 @@ float TriangleDistance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& 
   return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
 
+// Distance from p to the nearest triangle (brute force: the judge runs offline, a few
+// hundred points per pose).
+float MeshDistance(const TriangleMesh& mesh, const Vec3& p) {
+  float best = std::numeric_limits<float>::infinity();
+  for (int t = 0; t < mesh.TriangleCount(); ++t) {
+    best = std::min(best, TriangleDistance(p, mesh.positions[mesh.indices[3 * t]], mesh.positions[mesh.indices[3 * t + 1]],
+                                           mesh.positions[mesh.indices[3 * t + 2]]));
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<Vec3> JointPositions(const gps::SpdPose& pose) {
@@ -71,6 +83,37 @@ std::vector<Vec3> SkeletonCheckPoints(std::span<const Vec3> p) {
     if (s.parents[j] >= 0 && j != kHeadEnd && j != kLeftHandEnd && j != kRightHandEnd) out.push_back(0.5f * (p[j] + p[s.parents[j]]));
   }
   return out;
+}
+
+void BodySpheres(std::span<const Vec3> p, std::vector<Vec3>* centres, std::vector<float>* radii) {
+  centres->clear();
+  radii->clear();
+  const Skeleton& s = CanonicalSkeleton();
+  for (int j = 0; j < kCanonicalJointCount; ++j) {
+    const float r = gps::kCanonicalBodyRadius[j];
+    if (r == 0.0f) continue;
+    centres->push_back(p[j]);
+    radii->push_back(r);
+    if (!gps::HasBoneCapsule(j)) continue;
+    const int parent = s.parents[j];
+    const float rp = gps::kCanonicalBodyRadius[parent];
+    for (float t : {0.25f, 0.5f, 0.75f}) {
+      centres->push_back(p[parent] + t * (p[j] - p[parent]));
+      radii->push_back(rp + t * (r - rp));
+    }
+  }
+}
+
+bool IsPlausibleGoal(const GoalPoseMetrics& m, bool has_backrest) {
+  return m.hip_clearance >= 0.03f && m.hip_clearance <= 0.25f && m.max_penetration <= 0.02f && std::abs(m.lowest_foot) <= 0.05f &&
+         m.torso_up >= 0.7f && (!has_backrest || m.facing_cos >= 0.7f);
+}
+
+bool HasBackrest(const std::string& category, const TriangleMesh& seat, float floor) {
+  if (category == "stool" || category == "bench") return false;
+  float high = -std::numeric_limits<float>::infinity();
+  for (const Vec3& p : seat.positions) high = std::max(high, p.y());
+  return high - floor >= 0.6f;
 }
 
 Status GoalPoseJudge::Create(const TriangleMesh& seat, const Vec3& front, float floor, std::unique_ptr<GoalPoseJudge>* out) {
@@ -90,12 +133,17 @@ GoalPoseMetrics GoalPoseJudge::Measure(const gps::SpdPose& pose) const {
   for (const Vec3& q : SkeletonCheckPoints(p)) {
     if (winding_->WindingNumber(q) <= 0.5) continue;
     ++m.points_inside;
-    float depth = std::numeric_limits<float>::infinity();
-    for (int t = 0; t < mesh_.TriangleCount(); ++t) {
-      depth = std::min(depth, TriangleDistance(q, mesh_.positions[mesh_.indices[3 * t]], mesh_.positions[mesh_.indices[3 * t + 1]],
-                                               mesh_.positions[mesh_.indices[3 * t + 2]]));
-    }
-    m.max_penetration = std::max(m.max_penetration, depth);
+    m.max_penetration = std::max(m.max_penetration, MeshDistance(mesh_, q));
+  }
+  // A sphere of radius r at c reaches r − d into the seat when its centre is outside at
+  // distance d, and r + d when the centre itself is inside.
+  std::vector<Vec3> centres;
+  std::vector<float> radii;
+  BodySpheres(p, &centres, &radii);
+  for (size_t i = 0; i < centres.size(); ++i) {
+    const float d = MeshDistance(mesh_, centres[i]);
+    const bool inside = winding_->WindingNumber(centres[i]) > 0.5;
+    m.body_penetration = std::max(m.body_penetration, inside ? radii[i] + d : radii[i] - d);
   }
   m.lowest_foot = std::min({p[kLeftToeBase].y(), p[kRightToeBase].y(), p[kLeftFoot].y() - kCanonicalAnkleHeight,
                             p[kRightFoot].y() - kCanonicalAnkleHeight}) - floor_;

@@ -17,17 +17,15 @@
 #include <string>
 #include <vector>
 
-#include "geometry/surface_sampling.h"
 #include "gps/goal_solver.h"
-#include "io/file_io.h"
 #include "io/gltf_animation_export.h"
-#include "io/gltf_mesh_import.h"
 #include "math/rotation.h"
 #include "ndf/ndf_encoder.h"
 #include "animation/approach_run.h"
+#include "common/random.h"
 #include "lnsm/lnsm_model.h"
 #include "seats/goal_metrics.h"
-#include "seats/seat_generator.h"
+#include "seats/seat_sets.h"
 
 namespace {
 
@@ -35,12 +33,6 @@ using namespace roam;
 using namespace roam::sdk;
 namespace fs = std::filesystem;
 using math::Vec3;
-
-struct Seat {
-  std::string name;
-  std::string category;  // the real seats' manifest word or the generator's
-  TriangleMesh mesh;
-};
 
 const char* Arg(int argc, char** argv, const char* name) {
   for (int i = 1; i + 1 < argc; ++i) {
@@ -52,19 +44,6 @@ const char* Arg(int argc, char** argv, const char* name) {
 int Fail(const Status& s) {
   std::fprintf(stderr, "roam-goalcheck: %s\n", s.message.c_str());
   return 1;
-}
-
-// Sofas and chaises get the sofa references; everything else the chair ones.
-bool IsSofa(const std::string& category) {
-  return category.find("sofa") != std::string::npos || category.find("couch") != std::string::npos ||
-         category.find("chaise") != std::string::npos;
-}
-
-// FNV-1a of the seat's name.
-uint64_t NameSeed(const std::string& name) {
-  uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : name) h = (h ^ c) * 1099511628211ull;
-  return h;
 }
 
 }  // namespace
@@ -92,55 +71,17 @@ int main(int argc, char** argv) {
   for (size_t i = 0; i < prepared.size(); ++i) {
     if (Status s = gps::PrepareReference(model, refs.references[i], refs.limits, query_options, &prepared[i]); !s.ok()) return Fail(s);
   }
-  // The pair of the seat's category, or with --any-pair every pair of the action (the solver
-  // then picks by energy, as the service does for ROAM_SEAT_ANY).
+  // The pair of the seat's category, or with --any-pair every pair of the action.
   const bool any_pair = Arg(argc, argv, "--any-pair") != nullptr;
-  auto pick = [&](const std::string& category) {
-    const std::string want = action == "lie" ? "lie" : "sit";
-    const std::string kind = IsSofa(category) ? "sofa" : (category == "stool" || category == "bench") ? "stool" : "chair";
-    std::vector<const gps::PreparedReference*> out;
-    for (const auto& p : prepared) {
-      if (gps::GoalActionName(p.source.action) == want && (any_pair || p.source.category == kind)) out.push_back(&p);
-    }
-    if (out.empty()) {
-      for (const auto& p : prepared) {
-        if (gps::GoalActionName(p.source.action) == want) out.push_back(&p);
-      }
-    }
-    return out;
-  };
+  auto pick = [&](const std::string& category) { return PickReferences(prepared, category, action == "lie" ? "lie" : "sit", any_pair); };
 
-  std::vector<Seat> seats;
+  std::vector<NamedSeat> seats;
   if (seats_dir != nullptr) {
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(seats_dir)) {
-      if (e.path().extension() == ".obj") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
-    std::string manifest;
-    io::ReadWholeFile((fs::path(seats_dir) / "manifest.json").string(), &manifest);
-    for (const fs::path& f : files) {
-      Seat seat;
-      seat.name = f.stem().string();
-      // The manifest's category of this file ("category": "sofa"), found by text search.
-      const size_t at = manifest.find("\"" + f.filename().string() + "\"");
-      const size_t key = manifest.find("\"category\"", at == std::string::npos ? manifest.size() : at);
-      if (key != std::string::npos) {
-        const size_t q1 = manifest.find('"', key + 10), q2 = manifest.find('"', q1 + 1);
-        seat.category = manifest.substr(q1 + 1, q2 - q1 - 1);
-      }
-      if (Status s = ImportMeshFile(f.string(), &seat.mesh); !s.ok()) return Fail(s);
-      seats.push_back(std::move(seat));
-    }
+    if (Status s = LoadSeatFolder(seats_dir, &seats); !s.ok()) return Fail(s);
   } else {
-    const int n = std::stoi(procedural);
     const uint64_t first = Arg(argc, argv, "--seed") ? std::stoull(Arg(argc, argv, "--seed")) : 900000;
     const char* category = Arg(argc, argv, "--category");
-    for (int i = 0; i < n; ++i) {
-      GeneratedSeat g = category ? GenerateSeat(*ParseSeatCategory(category), first + i) : RandomSeat(first + i);
-      seats.push_back({std::string(SeatCategoryName(g.params.category)) + "_" + std::to_string(first + i),
-                       SeatCategoryName(g.params.category), g.shape.ToMesh()});
-    }
+    if (Status s = ProceduralSeats(std::stoi(procedural), first, category ? category : "", &seats); !s.ok()) return Fail(s);
   }
 
   gps::GoalOptions options = gps::DefaultGoalOptions();
@@ -189,14 +130,14 @@ int main(int argc, char** argv) {
   } pe[2];  // [0] without, [1] with blending
   gps::SpdEnergy energy;
   std::FILE* csv = csv_path ? std::fopen(csv_path, "w") : nullptr;
-  if (csv) std::fprintf(csv, "seat,category,object_height_m,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,torso_up,energy,iterations,ms\n");
+  if (csv) std::fprintf(csv, "seat,category,object_height_m,reference,hip_clearance_m,points_inside,max_penetration_m,lowest_foot_m,facing_cos,torso_up,body_penetration_m,plausible,energy,iterations,ms\n");
   std::printf("(%d thread%s per goal)\n", options.threads, options.threads == 1 ? "" : "s");
   std::printf("%-36s %-9s %-10s %7s %4s %6s %6s %6s %8s %5s %6s\n", "seat", "category", "reference", "hip_clr", "in", "pen", "foot",
               "facing", "energy", "iters", "ms");
   std::vector<double> times;
   if (out_dir) fs::create_directories(out_dir);
   for (size_t i = 0; i < seats.size(); ++i) {
-    Seat& seat = seats[i];
+    NamedSeat& seat = seats[i];
     // Optional random rigid motion (yaw about +Y, horizontal shift): the pose must follow it.
     Vec3 front = Vec3::UnitZ();
     if (transform_seed != 0) {
@@ -209,10 +150,7 @@ int main(int argc, char** argv) {
       front = turn * front;
     }
     PointCloud cloud;
-    SurfaceSamplingOptions sampling;
-    sampling.count = 2000;
-    sampling.seed = 7 + NameSeed(seat.name);  // by name: a seat gets the same cloud in any folder
-    if (Status s = SampleSurface(seat.mesh, sampling, &cloud); !s.ok()) return Fail(s);
+    if (Status s = SampleSeatCloud(seat, &cloud); !s.ok()) return Fail(s);
     const std::vector<const gps::PreparedReference*> candidates = pick(seat.category);
     if (candidates.empty()) return Fail(Status::Error(ROAM_ERROR_UNSUPPORTED, "no reference for action " + action));
     const auto start = std::chrono::steady_clock::now();
@@ -249,20 +187,18 @@ int main(int argc, char** argv) {
     if (csv) {
       float low = std::numeric_limits<float>::infinity(), high = -low;  // the object's height: does it rise to a backrest?
       for (const Vec3& p : seat.mesh.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-      std::fprintf(csv, "%s,%s,%.3f,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(), high - low,
-                   reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos, m.torso_up,
+      std::fprintf(csv, "%s,%s,%.3f,%s,%.4f,%d,%.4f,%.4f,%.3f,%.3f,%.4f,%d,%.3f,%d,%.1f\n", seat.name.c_str(), seat.category.c_str(), high - low,
+                   reference->source.name.c_str(), m.hip_clearance, m.points_inside, m.max_penetration, m.lowest_foot, m.facing_cos, m.torso_up, m.body_penetration,
+                   IsPlausibleGoal(m, HasBackrest(seat.category, seat.mesh, 0.0f)) ? 1 : 0,
                    result.energy, result.iterations, ms);
     }
     const control::Goal goal = GoalFromPose(result.pose, action == "lie" ? lnsm::kLie : lnsm::kSit);
     for (int k = 0; k < animate_starts; ++k) {
-      Xoshiro256 rng(Xoshiro256::Derive(NameSeed(seat.name), 1000 + k));
-      const float distance = rng.Uniform(2.0f, 4.0f), azimuth = rng.Uniform(-90.0f, 90.0f), off = rng.Uniform(-30.0f, 30.0f);
-      const Vec3 hips(goal.positions[kHips].x(), 0.0f, goal.positions[kHips].z());
-      const Vec3 start = hips + distance * (Eigen::AngleAxisf(azimuth * math::kDegToRad, Vec3::UnitY()) * front);
+      const ApproachStart from = DrawApproachStart(goal, front, Xoshiro256::Derive(NameSeed(seat.name), 1000 + k));
       ApproachOptions approach;
       approach.foot_ik = Arg(argc, argv, "--animate-no-ik") == nullptr;
-      approach.start = start;
-      approach.start_yaw = std::atan2(hips.x() - start.x(), hips.z() - start.z()) + off * math::kDegToRad;
+      approach.start = from.position;
+      approach.start_yaw = from.yaw;
       for (int blend = 1; blend >= 0; --blend) {
         approach.bidirectional_blending = blend == 1;
         ApproachResult r;
@@ -273,7 +209,7 @@ int main(int argc, char** argv) {
         sum.settled += r.settled_frame >= 0;
         if (animate_csv)
           std::fprintf(animate_csv, "%s,%s,%d,%.2f,%.1f,%.1f,%d,%d,%d,%.2f,%.2f,%.2f,%.2f,%.2f\n", seat.name.c_str(), seat.category.c_str(), k,
-                       distance, azimuth, off, blend, r.approach_frame, r.settled_frame, 100 * r.hip_pe, 100 * r.hand_pe, 100 * r.avg_pe,
+                       from.distance, from.azimuth_deg, from.facing_off_deg, blend, r.approach_frame, r.settled_frame, 100 * r.hip_pe, 100 * r.hand_pe, 100 * r.avg_pe,
                        100 * r.final_hip_error, 100 * r.MeanSkate());
       }
     }

@@ -5,11 +5,10 @@ if(NOT Torch_FOUND)
   return()
 endif()
 
-# Everything a trainer shares: progress bar, checkpoints, torch <-> bundle tensors.
-file(GLOB common_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-add_library(roam_trainer_common STATIC ${common_sources})
-target_include_directories(roam_trainer_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(roam_trainer_common PUBLIC roam_runtime ${TORCH_LIBRARIES})
+# Everything a trainer shares: checkpoints, torch <-> bundle tensors (and the sdk's progress bar).
+add_library(roam_trainer_common INTERFACE)  # headers only
+target_include_directories(roam_trainer_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(roam_trainer_common INTERFACE roam_runtime roam_sdk_console ${TORCH_LIBRARIES})
 
 # The NDF network in libtorch and its bundle loader: used by the trainer and by the libtorch
 # goal-pose reference below.

@@ -93,6 +93,35 @@ TEST_CASE("SPD queries: deterministic per seed, and bad input is refused") {
   CHECK(gps::BuildSpdQueries(CanonicalSkeleton(), {}, 0.5f, nullptr).code == ROAM_ERROR_INVALID_ARGUMENT);
 }
 
+TEST_CASE("SPD queries: the sampling ablations drop the midpoints or move each group's centre, and nothing else") {
+  gps::SpdQueryOptions options;
+  const auto bone = Build(options, 0.5f);
+  options.limb_midpoints = false;
+  const auto joint = Build(options, 0.5f);
+  REQUIRE(joint.size() == static_cast<size_t>(kCanonicalJointCount * options.samples_per_group));
+  for (size_t i = 0; i < joint.size(); ++i) CHECK((joint[i].offset - bone[i].offset).norm() == 0.0f);  // the same joint samples
+  options.limb_midpoints = true;
+  options.centre_jitter = 0.05f;
+  const auto moved = Build(options, 0.5f);
+  REQUIRE(moved.size() == bone.size());
+  // Within a group every sample moves by the same offset; groups move differently.
+  std::vector<Vec3> shift(kCanonicalJointCount + gps::kSpdLimbCount, Vec3::Constant(NAN));
+  float spread = 0.0f, largest = 0.0f;
+  for (size_t i = 0; i < moved.size(); ++i) {
+    const Vec3 d = moved[i].offset - bone[i].offset;
+    Vec3& s = shift[moved[i].group];
+    if (!s.allFinite()) s = d;
+    spread = std::max(spread, (d - s).norm());
+    largest = std::max(largest, d.norm());
+  }
+  CHECK(spread < 1e-6f);
+  CHECK(largest > 0.01f);         // σ 0.05 × 0.5 m = 2.5 cm per axis
+  CHECK((shift[0] - shift[1]).norm() > 1e-4f);
+  options.centre_jitter = -1.0f;
+  std::vector<gps::SpdQuery> out;
+  CHECK(gps::BuildSpdQueries(CanonicalSkeleton(), options, 0.5f, &out).code == ROAM_ERROR_INVALID_ARGUMENT);
+}
+
 TEST_CASE("SPD queries move rigidly with the body") {
   const auto queries = Build({}, 0.5f);
   const PoseSample pose = RandomPose(4);

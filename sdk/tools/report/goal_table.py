@@ -1,19 +1,14 @@
 #!/usr/bin/env python3
 """Markdown table of roam-goalcheck CSVs (docs/gps-report.md): per seat, the figures of the
 seats as they come, the plausibility verdict, and the verdict under a random yaw + shift.
-Plausible = hips 3-25 cm above the surface below them, no skeleton point more than 2 cm
-inside the seat, lowest sole within 5 cm of the floor, the torso (hips to neck) within 45
-degrees of upright, and (seats with a backrest) facing within 45 degrees of away from it. A seat has no backrest when it is a stool or a bench, or
-when nothing of it rises 0.6 m above the floor (the folding chair, 0.47 m tall, is a stool)."""
+Plausible: roam-goalcheck's "plausible" column, the rule of sdk/seats/goal_metrics.h
+(IsPlausibleGoal, HasBackrest)."""
 import csv
 import sys
 
 
 def plausible(r):
-    backless = r["category"] in ("stool", "bench") or float(r["object_height_m"]) < 0.6
-    return (0.03 <= float(r["hip_clearance_m"]) <= 0.25 and float(r["max_penetration_m"]) <= 0.02
-            and abs(float(r["lowest_foot_m"])) <= 0.05 and float(r["torso_up"]) >= 0.7
-            and (backless or float(r["facing_cos"]) >= 0.7))
+    return r["plausible"] == "1"
 
 
 plain = list(csv.DictReader(open(sys.argv[1])))

@@ -23,7 +23,7 @@
 
 #include "bundle/bundle_io.h"
 #include "common/checkpoint.h"
-#include "common/progress.h"
+#include "console/progress.h"
 #include "common/tensor_data.h"
 #include "lnsm/lnsm_dataset.h"
 #include "lnsm/lnsm_net.h"
@@ -218,7 +218,7 @@ int Run(const Options& o) {
   const Evaluation first_train = Evaluate(net, train, norm, 8192);
   std::printf("step %lld: validation loss %.4f, joint error %.2f cm\n", static_cast<long long>(step), first.loss, first.position_error_cm);
 
-  ProgressBar progress(step, o.steps);
+  sdk::ProgressBar progress(step, o.steps);
   double running = 0.0, last_train = 0.0;
   Evaluation last = first;
   torch::Tensor order;

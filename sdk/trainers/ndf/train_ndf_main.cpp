@@ -26,7 +26,7 @@
 
 #include "bundle/bundle_io.h"
 #include "common/checkpoint.h"
-#include "common/progress.h"
+#include "console/progress.h"
 #include "io/gltf_mesh_import.h"
 #include "ndf/ndf_data.h"
 #include "ndf/ndf_export.h"
@@ -238,7 +238,7 @@ int Run(const Options& o) {
   // Validation encodes what the runtime would: the farthest-point subset of --points, or
   // (--random-subset) every point unless --eval-points says otherwise.
   const int eval_points = o.subset == Subset::kFarthestPoint ? o.points : o.eval_points;
-  ProgressBar progress(step, o.steps);
+  sdk::ProgressBar progress(step, o.steps);
   double loss_ema = 0, acc_ema = 0;
   std::vector<sdk::OccupancyExample> examples(o.batch);
   const sdk::ExampleOptions train_options = ExampleOptionsFor(o, sdk::ExampleRotation::kFull);

@@ -1,4 +1,5 @@
-// A one-line terminal progress bar for trainers: step, named figures, rate and ETA.
+// A one-line terminal progress bar for the offline tools (trainers, roam-eval): step, named
+// figures, rate and ETA, on stderr.
 #pragma once
 #include <chrono>
 #include <cstdint>
@@ -6,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-namespace roam::train {
+namespace roam::sdk {
 
 class ProgressBar {
  public:
@@ -22,4 +23,4 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
-}  // namespace roam::train
+}  // namespace roam::sdk

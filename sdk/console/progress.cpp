@@ -1,8 +1,8 @@
-#include "common/progress.h"
+#include "console/progress.h"
 
 #include <cstdio>
 
-namespace roam::train {
+namespace roam::sdk {
 
 ProgressBar::ProgressBar(int64_t first_step, int64_t total_steps)
     : first_step_(first_step), total_steps_(total_steps), start_(std::chrono::steady_clock::now()) {}
@@ -31,4 +31,4 @@ void ProgressBar::Update(int64_t step, const std::vector<std::pair<std::string, 
 
 void ProgressBar::Finish() { std::fprintf(stderr, "\n"); }
 
-}  // namespace roam::train
+}  // namespace roam::sdk
