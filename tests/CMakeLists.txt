@@ -127,6 +127,13 @@ if(TARGET roam-eval)
   add_test(NAME eval.quick_outputs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_eval_outputs.py
            ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick 4 1)
   set_tests_properties(eval.quick_outputs PROPERTIES FIXTURES_REQUIRED eval_quick)
+  # The same seed again, one solver thread instead of two: every row must come out the same.
+  add_test(NAME eval.quick_repeat COMMAND roam-eval --bundle ${PROJECT_SOURCE_DIR}/sdk/models/roam_default.roam --quick --no-report
+           --threads 1 --seats ${PROJECT_SOURCE_DIR}/sdk/data/seats --out ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick_repeat)
+  set_tests_properties(eval.quick_repeat PROPERTIES TIMEOUT 600 FIXTURES_SETUP eval_quick_repeat)
+  add_test(NAME eval.quick_reproducible COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/compare_eval_runs.py
+           ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick ${CMAKE_CURRENT_BINARY_DIR}/output/eval_quick_repeat)
+  set_tests_properties(eval.quick_reproducible PROPERTIES FIXTURES_REQUIRED "eval_quick;eval_quick_repeat")
 endif()
 if(TARGET roam-eval)
   add_test(NAME eval.bad_bundle COMMAND roam-eval --bundle ${CMAKE_CURRENT_BINARY_DIR}/output/missing.roam --quick

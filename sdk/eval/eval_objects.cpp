@@ -4,15 +4,14 @@
 
 namespace roam::sdk {
 
-Status PrepareEvalObject(const ndf::NdfModel& model, NamedSeat seat, std::string source, EvalObject* out) {
+Status PrepareEvalObject(const ndf::NdfModel& model, NamedSeat seat, std::string source, const math::Vec3& front, EvalObject* out) {
   out->seat = std::move(seat);
   out->source = std::move(source);
   ROAM_RETURN_IF_ERROR(SampleSeatCloud(out->seat, &out->cloud));
   ROAM_RETURN_IF_ERROR(ndf::EncodeCloud(model, out->cloud.points, &out->latent));
   ROAM_RETURN_IF_ERROR(ObjectFrameOf(out->cloud.points, &out->frame));
   out->has_backrest = HasBackrest(out->seat.category, out->seat.mesh, 0.0f);
-  // The seats stand as they come: front +Z, floor y = 0.
-  return GoalPoseJudge::Create(out->seat.mesh, math::Vec3::UnitZ(), 0.0f, &out->judge);
+  return GoalPoseJudge::Create(out->seat.mesh, front, 0.0f, &out->judge);  // the floor at y = 0
 }
 
 std::vector<Ablation> PaperAblations() {

@@ -25,7 +25,8 @@ struct EvalObject {
   bool has_backrest = true;
   std::unique_ptr<GoalPoseJudge> judge;
 };
-Status PrepareEvalObject(const ndf::NdfModel& model, NamedSeat seat, std::string source, EvalObject* out);
+// `front`: the seat's front in the world, for the judge (the seats come facing +Z).
+Status PrepareEvalObject(const ndf::NdfModel& model, NamedSeat seat, std::string source, const math::Vec3& front, EvalObject* out);
 
 // One solver variant. Variants with other query options need their own prepared pairs.
 struct Ablation {

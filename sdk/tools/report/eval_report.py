@@ -51,9 +51,11 @@ def shape_plot(change, path):
               ("joint_position_cm", "root-aligned joint change (cm)")]
     for ax, (key, label) in zip(axes, panels):
         for source, colour in (("procedural", "tab:blue"), ("shared", "tab:orange")):
-            pts = [(float(r["chamfer_cm"]), float(r[key])) for r in change if r["source"] == source]
-            if pts:
-                ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=12, c=colour, label=source)
+            for backrest, marker in (("1", "o"), ("0", "x")):
+                pts = [(float(r["chamfer_cm"]), float(r[key])) for r in change if r["source"] == source and r["backrest"] == backrest]
+                if pts:
+                    label = source + ("" if backrest == "1" else ", no backrest")
+                    ax.scatter([p[0] for p in pts], [p[1] for p in pts], s=14, c=colour, marker=marker, label=label)
         ax.set_xlabel("Chamfer distance to the reference object (cm)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
@@ -135,7 +137,8 @@ def page(summary, images, command):
               "## Ablations: penetration and physical stability (supplementary \"Quantitative Ablation\")", "",
               "Per setting, every object's goal pose. *Penetration*: how deep the capsule body (runtime/gps/body_capsules.h)",
               f"reaches into the seat's mesh; the curve is the fraction of poses within an allowed depth (0–{summary['curves']['penetration_max_cm']:.0f} cm).",
-              "*Stability*: the pose as a Bullet ragdoll of the same capsules, joints held by springs, on the seat's triangle mesh,",
+              "*Stability*: the pose as a Bullet ragdoll of the same capsules (sdk/eval/physics_stability.cpp; the feet get soles on the",
+              "skeleton's sole line), every joint a ball joint held toward the pose by servo motors, on the seat's static triangle mesh,",
               f"1 s at 240 Hz; the curve is the fraction whose mean joint drift is within the allowed drift (0–{summary['curves']['drift_max_cm']:.0f} cm).",
               "AUC is the area under each curve, divided by its range (1 is best). *Plausible* is the goal-pose report's rule",
               "(sdk/seats/goal_metrics.h, docs/gps-report.md).", "",
@@ -145,7 +148,14 @@ def page(summary, images, command):
         lines.append(f"| `{a['name']}` | {a['description']} | {a['plausible']}/{a['objects']} | {a['penetration_auc']:.3f} | "
                      f"{a['penetration_median_cm']:.1f} | {a['stability_auc']:.3f} | {a['drift_median_cm']:.1f} | "
                      f"{a['solve_ms_median']:.0f} / {a['solve_ms_p90']:.0f} |")
-    lines += ["", f"![Penetration AUC]({images}/penetration_auc.png)", "", f"![Stability AUC]({images}/stability_auc.png)", "",
+    lines += ["", "Reading the table:",
+              "- The capsule body is coarse: its pelvis reaches 16 cm below the hips, where the goal poses keep the hips 8–25 cm",
+              "  above the seat, so a seated pose typically overlaps the seat by a few centimetres; the curve shows how many.",
+              "- The ragdoll has no balance control. Poses perched on stools and bar stools, with nothing behind them, tip over",
+              "  within the second; poses that overlap the seat are pushed out (split impulses, no launch) and drift by the overlap.",
+              "- Plausible counts differ from docs/gps-report.md's 36/36: that report lets the solver pick any sitting pair",
+              "  (`--any-pair`); here each seat gets its category's pair, as a host that names the category does.", "",
+              f"![Penetration AUC]({images}/penetration_auc.png)", "", f"![Stability AUC]({images}/stability_auc.png)", "",
               "## Robustness to shape change (paper Fig. \"scatter\")", "",
               "Each goal pose against its reference pose, both in their object's own frame (footprint centre on the floor, the",
               "backrest-facing front along +Z), against the Chamfer distance between the object and the reference object.", "",
@@ -154,7 +164,9 @@ def page(summary, images, command):
               f"| root translation change | {s['root_translation_median_cm']:.1f} cm | {s['pearson_root_translation']:.2f} |",
               f"| root orientation change | {s['root_orientation_median_deg']:.1f}° | {s['pearson_root_orientation']:.2f} |",
               f"| root-aligned joint change | {s['joint_position_median_cm']:.1f} cm | {s['pearson_joint_position']:.2f} |",
-              "", f"![Shape change]({images}/shape_change.png)", "",
+              "", "Seats without a backrest (stools, benches: crosses in the figure) have no front to align, so their orientation",
+              "change is arbitrary; the large orientation changes are theirs.", "",
+              f"![Shape change]({images}/shape_change.png)", "",
               "## Object rotation", "",
               f"{rot['objects']} object(s) turned about +Y every {rot['step_deg']}° and solved again ({rot['solves']} solves): the pose",
               "should turn with the object (SE(3) equivariance). The figure is the mean joint distance between the solved pose and",
