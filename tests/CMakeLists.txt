@@ -140,3 +140,8 @@ if(TARGET roam-eval)
            --out ${CMAKE_CURRENT_BINARY_DIR}/output/eval_never)
   set_tests_properties(eval.bad_bundle PROPERTIES WILL_FAIL TRUE)
 endif()
+if(TARGET roam-eval)
+  add_test(NAME eval.bad_count COMMAND roam-eval --bundle ${PROJECT_SOURCE_DIR}/sdk/models/roam_default.roam --starts x
+           --out ${CMAKE_CURRENT_BINARY_DIR}/output/eval_never)
+  set_tests_properties(eval.bad_count PROPERTIES WILL_FAIL TRUE)
+endif()

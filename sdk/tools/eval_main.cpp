@@ -45,9 +45,7 @@ int Fail(const Status& s) {
   return 1;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   const char* bundle_path = Arg(argc, argv, "--bundle");
   const char* out_arg = Arg(argc, argv, "--out");
   if (bundle_path == nullptr || out_arg == nullptr) {
@@ -67,8 +65,8 @@ int main(int argc, char** argv) {
   const int rotation_step = std::stoi(Arg(argc, argv, "--rotation-step", quick ? "90" : "30"));
   const uint64_t seed = std::stoull(Arg(argc, argv, "--seed", "1"));
   const int threads = std::stoi(Arg(argc, argv, "--threads", "2"));
-  if (procedural < 0 || starts < 0 || rotation_objects < 0 || rotation_step < 1 || threads < 1) {
-    return Fail(Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "counts must be >= 0, --rotation-step and --threads >= 1"));
+  if (procedural < 0 || starts < 1 || rotation_objects < 0 || rotation_step < 1 || threads < 1) {
+    return Fail(Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "--procedural and --rotation-objects must be >= 0; --starts, --rotation-step and --threads >= 1"));
   }
 
   ndf::NdfModel model;
@@ -92,6 +90,7 @@ int main(int argc, char** argv) {
     }
     const size_t first_shared = seats.size();
     for (NamedSeat& s : shared) seats.push_back(std::move(s));
+    if (seats.empty()) return Fail(Status::Error(ROAM_ERROR_INVALID_ARGUMENT, "no objects: --procedural 0 and no --seats"));
     objects.resize(seats.size());
     std::printf("roam-eval: %zu objects (%zu procedural test seeds, %zu from %s), seed %llu, %d solver threads\n", seats.size(), first_shared,
                 seats.size() - first_shared, seats_dir ? seats_dir : "-", static_cast<unsigned long long>(seed), threads);
@@ -146,4 +145,15 @@ int main(int argc, char** argv) {
   if (const char* docs = Arg(argc, argv, "--publish")) report += std::string(" --publish '") + docs + "'";
   if (std::system(report.c_str()) != 0) return Fail(Status::Error(ROAM_ERROR_INTERNAL, "the report script failed: " + report));
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {  // a number that does not parse, say
+    std::fprintf(stderr, "roam-eval: %s\n", e.what());
+    return 2;
+  }
 }
