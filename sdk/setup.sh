@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libglm-dev libtinygltf-dev nlohmann-json3-dev
   libflatbuffers-dev flatbuffers-compiler doctest-dev
   libbenchmark-dev libbullet-dev libtorch-dev libopenblas0-openmp python3-numpy python3-matplotlib
+  python3-dev python3-cffi python3-pytest mono-mcs mono-runtime clang libclang-rt-14-dev
   chromium nodejs npm ca-certificates
 )
 
