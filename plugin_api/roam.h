@@ -168,15 +168,16 @@ ROAM_API roam_result roam_get_skeleton(roam_context* context, roam_skeleton_info
 
 /* ---- poses --------------------------------------------------------------------------- */
 /* A pose in caller-owned buffers. The caller sets the pointers and joint_capacity; the
- * library writes joint_count entries: local rotations as quaternions (x, y, z, w) and
- * model-space joint positions in metres. Either array pointer may be NULL to skip it. */
+ * library writes joint_count entries: local rotations as quaternions (x, y, z, w) and joint
+ * positions in metres, in the frame root_translation is in (the world, for a character; the
+ * clip's own frame, for a clip). Either array pointer may be NULL to skip it. */
 typedef struct roam_pose {
   uint32_t struct_size;
   uint32_t joint_capacity;
   uint32_t joint_count;         /* out */
   float root_translation[3];    /* out: world position of the root joint (hips) */
   float* local_rotations;       /* joint_capacity * 4 floats */
-  float* model_positions;       /* joint_capacity * 3 floats */
+  float* model_positions;       /* joint_capacity * 3 floats (the name is historical: see above) */
 } roam_pose;
 
 static inline roam_pose roam_pose_default(void) {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "bundle/bundle_io.h"
 #include "capi/context.h"
@@ -19,6 +20,17 @@ namespace {
 using math::Vec3;
 
 constexpr uint32_t kDefaultSampleCount = 2000;
+
+// A C host may store any int in an enum field; in C++ loading a value outside the enum's
+// range through the enum type is undefined behaviour (UBSan: "load of value 7, which is not a
+// valid value for type 'roam_action'", found by tests/fuzz/fuzz_goal_submit.cpp). Checks read
+// the field's bytes as its underlying integer; only a checked value is used as the enum.
+template <typename Enum>
+int64_t RawEnum(const Enum& field) {
+  std::underlying_type_t<Enum> value;
+  std::memcpy(&value, &field, sizeof value);
+  return static_cast<int64_t>(value);
+}
 
 // The candidate pairs of a request: for a category, its newest pair (else the action's
 // newest); for ROAM_SEAT_ANY, the newest pair of every category of the action.
@@ -183,8 +195,9 @@ ROAM_API roam_result roam_goal_reference_create(roam_context* ctx, const roam_go
     if (out_reference == nullptr) return roam::capi::Invalid(ctx, "roam_goal_reference_create: out_reference is NULL");
     out_reference->id = 0;
     if (!ctx->ndf) return roam::capi::NoModels(ctx, "roam_goal_reference_create");
-    if (desc->action != ROAM_ACTION_SIT && desc->action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
-    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
+    const int64_t raw_action = roam::capi::RawEnum(desc->action), raw_category = roam::capi::RawEnum(desc->category);
+    if (raw_action != ROAM_ACTION_SIT && raw_action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
+    if (raw_category < ROAM_SEAT_ANY || raw_category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
     if (desc->local_rotations == nullptr) return roam::capi::Invalid(ctx, "desc->local_rotations is NULL");
     const std::shared_ptr<const roam::capi::StoredObject>* object = ctx->objects.Get(desc->object.id);
     if (object == nullptr) return roam::capi::StaleHandle(ctx, "object", desc->object.id);
@@ -218,9 +231,10 @@ ROAM_API roam_result roam_goal_submit(roam_context* ctx, const roam_goal_desc* d
     if (out_ticket == nullptr) return roam::capi::Invalid(ctx, "roam_goal_submit: out_ticket is NULL");
     out_ticket->id = 0;
     if (!ctx->goals) return roam::capi::NoModels(ctx, "roam_goal_submit");
-    const roam_action action = desc->action == 0 ? ROAM_ACTION_SIT : desc->action;
-    if (action != ROAM_ACTION_SIT && action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
-    if (desc->category < ROAM_SEAT_ANY || desc->category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
+    const int64_t raw_action = roam::capi::RawEnum(desc->action), raw_category = roam::capi::RawEnum(desc->category);
+    if (raw_action != 0 && raw_action != ROAM_ACTION_SIT && raw_action != ROAM_ACTION_LIE) return roam::capi::Invalid(ctx, "desc->action is not a roam_action");
+    if (raw_category < ROAM_SEAT_ANY || raw_category > ROAM_SEAT_STOOL) return roam::capi::Invalid(ctx, "desc->category is not a roam_seat_category");
+    const roam_action action = raw_action == ROAM_ACTION_LIE ? ROAM_ACTION_LIE : ROAM_ACTION_SIT;  // 0: SIT
     if (desc->yaw_starts > 64) return roam::capi::Invalid(ctx, "desc->yaw_starts is above 64");
     if (desc->threads > 64) return roam::capi::Invalid(ctx, "desc->threads is above 64");
     const std::shared_ptr<const roam::capi::StoredObject>* object = ctx->objects.Get(desc->object.id);
@@ -307,7 +321,7 @@ ROAM_API roam_result roam_goal_export(roam_context* ctx, const roam_goal_result*
     if (result->status != ROAM_OK || result->joint_count != roam::kCanonicalJointCount) {
       return roam::capi::Invalid(ctx, "roam_goal_export: result is not a finished goal pose");
     }
-    if (desc->format == ROAM_EXPORT_FORMAT_BVH) return ctx->Fail(ROAM_ERROR_UNSUPPORTED, ROAM_LOG_ITEM_INVALID_ARGUMENT, "roam_goal_export writes glTF only");
+    if (roam::capi::RawEnum(desc->format) == ROAM_EXPORT_FORMAT_BVH) return ctx->Fail(ROAM_ERROR_UNSUPPORTED, ROAM_LOG_ITEM_INVALID_ARGUMENT, "roam_goal_export writes glTF only");
     const std::shared_ptr<const roam::capi::StoredObject>* stored = nullptr;
     if (object.id != 0) {
       stored = ctx->objects.Get(object.id);

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <new>
 #include <unordered_map>
 
@@ -348,6 +350,13 @@ Status AsfParser::Build(AsfSkeleton* out) const {
       return ParseErrorAt(bones_[b].line, "bone " + bones_[b].name + " is not connected to root in :hierarchy");
     }
   }
+  // Finite lengths times the unit scale can overflow (`:units length 1e-37`, or a large
+  // unit_scale): refuse them rather than hand out infinite offsets (shown by tests/fuzz/fuzz_asf).
+  for (int j = 0; j < skeleton.JointCount(); ++j) {
+    if (!std::isfinite(scale) || !skeleton.rest_offsets[j].allFinite()) {
+      return Status::Error(ROAM_ERROR_PARSE, "joint " + skeleton.joint_names[j] + ": lengths overflow at this unit scale");
+    }
+  }
   return Status::Ok();
 }
 
@@ -449,7 +458,10 @@ Status AmcParser::Parse(Clip* clip) {
       if (reader_.NextOnLine(&token)) return Error("unexpected '" + std::string(token) + "' after frame number");
       if (frame_number >= 0) {
         ROAM_RETURN_IF_ERROR(FinishFrame(frame_number, seen));
-        if (number != frame_number + 1) return Error("frame " + std::to_string(number) + " follows frame " + std::to_string(frame_number));
+        // frame_number + 1 overflows for INT64_MAX (UBSan, found by tests/fuzz/fuzz_amc).
+        if (frame_number == std::numeric_limits<int64_t>::max() || number != frame_number + 1) {
+          return Error("frame " + std::to_string(number) + " follows frame " + std::to_string(frame_number));
+        }
       }
       if (static_cast<int64_t>(clip->FrameCount() + 1) * joints > io::kMaxClipSamples) {
         return Status::Error(ROAM_ERROR_UNSUPPORTED, "line " + std::to_string(reader_.line()) + ": too many frames");
@@ -480,6 +492,8 @@ Status AmcParser::Parse(Clip* clip) {
       for (int axis = 0; axis < 3; ++axis) {
         if (recipe.translation_slot[axis] >= 0) clip->root_translations[frame][axis] = values[recipe.translation_slot[axis]] * asf_.length_scale;
       }
+      // As for ASF lengths: a finite value times length_scale can overflow (tests/fuzz/fuzz_amc).
+      if (!clip->root_translations[frame].allFinite()) return Error("root translation overflows at the skeleton's unit scale");
     }
     // L = C * M * C^-1: the dof rotation M acts in the bone's axis frame C.
     const math::Quat motion = ApplyRecipe(recipe.rotation, values.data(), to_radians);

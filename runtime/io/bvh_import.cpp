@@ -37,7 +37,7 @@ class BvhParser {
   Status ReadEndSite(int parent);
   Status ReadMotionHeader(int64_t* frames, float* fps);
   Status ReadFrames(int64_t frames, Clip* clip);
-  void StoreFrame(const std::vector<float>& values, int frame, Clip* clip) const;
+  bool StoreFrame(const std::vector<float>& values, int frame, Clip* clip) const;
 
   Status ExpectKeyword(std::string_view keyword, std::string_view where);
   Status ReadFloatOnLine(std::string_view what, float* value);
@@ -98,6 +98,9 @@ Status BvhParser::ReadOffset(int joint) {
     ROAM_RETURN_IF_ERROR(ReadFloatOnLine("the OFFSET of " + skeleton_.joint_names[joint], &offset[axis]));
   }
   skeleton_.rest_offsets[joint] = offset * scale_;
+  // A finite value times unit_scale can still overflow (3.4e38 read as centimetres x 100);
+  // refuse it rather than put an infinite offset in the skeleton (found by tests/fuzz/fuzz_bvh).
+  if (!skeleton_.rest_offsets[joint].allFinite()) return Error("the OFFSET of " + skeleton_.joint_names[joint] + " overflows at this unit scale");
   has_offset_[joint] = true;
   return Status::Ok();
 }
@@ -223,11 +226,14 @@ Status BvhParser::ReadMotionHeader(int64_t* frames, float* fps) {
   ROAM_RETURN_IF_ERROR(ReadFloatOnLine("Frame Time", &frame_time));
   if (frame_time < 1e-5f || frame_time > 3600.0f) return Error("Frame Time must be a positive number of seconds");
   *fps = 1.0f / frame_time;
-  if (std::abs(*fps - std::round(*fps)) < 0.01f) *fps = std::round(*fps);
+  // Snapping needs a whole rate of at least 1: a Frame Time above 100 s (fps < 0.01) would
+  // round to 0 fps (found by tests/fuzz/fuzz_bvh).
+  if (std::round(*fps) >= 1.0f && std::abs(*fps - std::round(*fps)) < 0.01f) *fps = std::round(*fps);
   return Status::Ok();
 }
 
-void BvhParser::StoreFrame(const std::vector<float>& values, int frame, Clip* clip) const {
+// False when a scaled position channel overflows to infinity (see ReadOffset).
+bool BvhParser::StoreFrame(const std::vector<float>& values, int frame, Clip* clip) const {
   const int joint_count = skeleton_.JointCount();
   for (const JointChannels& channels : channels_) {
     const int joint = channels.joint;
@@ -235,6 +241,7 @@ void BvhParser::StoreFrame(const std::vector<float>& values, int frame, Clip* cl
     for (int axis = 0; axis < 3; ++axis) {
       if (channels.position_slot[axis] >= 0) position[axis] = values[channels.position_slot[axis]] * scale_;
     }
+    if (!position.allFinite()) return false;
     if (joint == 0) {
       clip->root_translations[frame] = position;
     } else if (animates_joint_translation_) {
@@ -249,6 +256,7 @@ void BvhParser::StoreFrame(const std::vector<float>& values, int frame, Clip* cl
     const math::Quat reference = frame > 0 ? clip->Rotation(frame - 1, joint) : math::Quat::Identity();
     clip->Rotation(frame, joint) = math::SameHemisphere(rotation, reference);
   }
+  return true;
 }
 
 Status BvhParser::ReadFrames(int64_t frames, Clip* clip) {
@@ -292,7 +300,9 @@ Status BvhParser::ReadFrames(int64_t frames, Clip* clip) {
     if (reader_.NextOnLine(&token)) {
       return Error(frame_name + " has more than the " + std::to_string(values_per_frame_) + " values declared");
     }
-    StoreFrame(values, static_cast<int>(frame), clip);
+    if (!StoreFrame(values, static_cast<int>(frame), clip)) {
+      return Error("a position in " + frame_name + " overflows at this unit scale");
+    }
   }
   if (reader_.Next(&token)) return Error("data after the last of the " + std::to_string(frames) + " frames");
   return Status::Ok();

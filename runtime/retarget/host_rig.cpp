@@ -56,7 +56,7 @@ Status HostRig::Create(const Skeleton& s, std::span<const Quat> rest_rotations, 
   } else {
     const auto map = JointMapForSkeleton(s);
     if (!map)
-      return Status::Error(ROAM_ERROR_UNSUPPORTED,
+      return Status::Error(ROAM_ERROR_INVALID_ARGUMENT,
                            "host skeleton: joint names match no shipped joint map (canonical, Bandai, CMU, HDM05); pass canonical_joints");
     const std::vector<ResolvedPoint> points = ResolveJointMap(*map, s);
     for (int c = 0; c < kCanonicalJointCount; ++c)

@@ -57,13 +57,14 @@ JointMap Hdm05Map() {
                {"%sfemur", "%stibia", "%sfoot", "%stoes", "%stoes_End"});
 }
 
-// Our own BVH exports (the canonical skeleton; End Sites come back as "<parent>_End").
-JointMap CanonicalMap() {
+// The canonical skeleton under its own names: as roam_get_skeleton reports them ("HeadEnd"),
+// or as our BVH exports bring them back (End Sites as "<parent>_End").
+JointMap CanonicalMap(bool bvh_end_sites) {
   JointMap map{"canonical", std::vector<Entry>(kCanonicalJointCount)};
   const Skeleton& s = CanonicalSkeleton();
   for (int j = 0; j < kCanonicalJointCount; ++j) {
-    const std::string name = s.is_end_site[j] ? s.joint_names[s.parents[j]] + "_End" : s.joint_names[j];
-    map.points[j] = SourcePoint{name, "", 0.0f};
+    const bool end = bvh_end_sites && s.is_end_site[j];
+    map.points[j] = SourcePoint{end ? s.joint_names[s.parents[j]] + "_End" : s.joint_names[j], "", 0.0f};
   }
   return map;
 }
@@ -79,7 +80,7 @@ bool Covers(const JointMap& map, const Skeleton& source) {
 }  // namespace
 
 std::optional<JointMap> JointMapForSkeleton(const Skeleton& source) {
-  for (JointMap map : {CanonicalMap(), BandaiMap(), CmuMap(), Hdm05Map()}) {
+  for (JointMap map : {CanonicalMap(true), CanonicalMap(false), BandaiMap(), CmuMap(), Hdm05Map()}) {
     if (Covers(map, source)) return map;
   }
   return std::nullopt;

@@ -367,7 +367,8 @@ TEST_CASE("characters: a host rig (own names, extra joints, A-pose rest, 85 % si
   CHECK(std::string(roam_context_last_error(ctx)).find("parent") != std::string::npos);
   host.parents = parents.data();
   host.canonical_joints = nullptr;  // names "host_*" match no shipped map
-  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_UNSUPPORTED);
+  CHECK(roam_character_create(ctx, &desc, &c) == ROAM_ERROR_INVALID_ARGUMENT);
+  CHECK(std::string(roam_context_last_error(ctx)).find("canonical_joints") != std::string::npos);
   roam_context_destroy(ctx);
 }
 

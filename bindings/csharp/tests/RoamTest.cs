@@ -549,9 +549,8 @@ internal static unsafe class RoamTest {
       Expect(roam_result.ROAM_ERROR_INVALID_HANDLE, "DestroyObject twice", () => ctx.DestroyObject(chair));
       Expect(roam_result.ROAM_ERROR_INVALID_HANDLE, "SubmitGoal on a destroyed object", () => ctx.SubmitGoal(goalDesc));
 
-      // The canonical skeleton as a host rig: names, parents and rest offsets through roam_host_skeleton.
-      // Name matching knows end sites as "<parent>_End" (the BVH export's spelling), while
-      // roam_get_skeleton calls them "HeadEnd", "LeftHandEnd", ...; so they are renamed here.
+      // The canonical skeleton as a host rig: names, parents and rest offsets through
+      // roam_host_skeleton, the names exactly as roam_get_skeleton reports them.
       roam_skeleton_info skeleton = ctx.GetSkeleton();
       var host = new RoamHostSkeleton {
         Names = new string[skeleton.joint_count],
@@ -560,9 +559,6 @@ internal static unsafe class RoamTest {
       };
       for (int j = 0; j < skeleton.joint_count; ++j) {
         host.Names[j] = skeleton.GetName(j);
-        if (host.Names[j].EndsWith("End", StringComparison.Ordinal) && skeleton.parents[j] >= 0) {
-          host.Names[j] = skeleton.GetName(skeleton.parents[j]) + "_End";
-        }
         host.Parents[j] = skeleton.parents[j];
         for (int i = 0; i < 3; ++i) host.RestTranslations[3 * j + i] = skeleton.rest_offsets[3 * j + i];
       }
