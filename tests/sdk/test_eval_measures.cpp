@@ -13,6 +13,7 @@
 #include "math/rotation.h"
 #include "seats/goal_metrics.h"
 #include "seats/seat_sets.h"
+#include "box_mesh.h"
 #include "test_paths.h"
 
 namespace roam {
@@ -21,14 +22,7 @@ namespace {
 using math::Quat;
 using math::Vec3;
 
-// An axis-aligned box as a closed mesh, outward counter-clockwise faces.
-TriangleMesh Box(const Vec3& low, const Vec3& high) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? high.x() : low.x(), i & 2 ? high.y() : low.y(), i & 4 ? high.z() : low.z());
-  const uint32_t faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& f : faces) m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
-  return m;
-}
+using test::Box;
 
 // The canonical rest pose standing with its root at `hips`.
 gps::SpdPose Standing(const Vec3& hips) {

@@ -11,6 +11,7 @@
 #include "gps/body_capsules.h"
 #include "skeleton/canonical_skeleton.h"
 #include "skeleton/forward_kinematics.h"
+#include "box_mesh.h"
 #include "test_helpers.h"
 
 namespace roam {
@@ -67,15 +68,7 @@ std::vector<Vec3> Seated() {
   return Pose(Vec3(0.0f, kSeatedRoot, 0.0f), local);
 }
 
-// Axis-aligned box [lo, hi], 12 triangles, counter-clockwise seen from outside.
-TriangleMesh Box(const Vec3& lo, const Vec3& hi) {
-  TriangleMesh m;
-  for (int i = 0; i < 8; ++i) m.positions.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
-  // Corner index bits: x = 1, y = 2, z = 4. Each face as two triangles, outward normal.
-  const uint32_t faces[6][4] = {{0, 4, 6, 2}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
-  for (const auto& f : faces) m.indices.insert(m.indices.end(), {f[0], f[1], f[2], f[0], f[2], f[3]});
-  return m;
-}
+using test::Box;
 
 TriangleMesh SeatBox() { return Box(Vec3(-0.25f, 0.0f, -0.30f), Vec3(0.25f, kBoxTop, 0.20f)); }
 
