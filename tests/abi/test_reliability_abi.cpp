@@ -222,10 +222,8 @@ TEST_CASE("stress: 8 host threads submit goal requests with random cancels, wait
   CHECK(allocator.live == 0);  // everything the context took from the host allocator came back
 }
 
-// One goal pose on the chair, solved in a fresh context.
-roam_goal_result SolveOnce(uint32_t workers, uint32_t threads, uint32_t seed) {
-  roam_context* ctx = Create(workers, 0);
-  const roam_object chair = Chair(ctx, 0.4f, 0.5f);
+// A chair goal pose, submitted and waited for (seed 0: the default).
+roam_goal_result SolveChair(roam_context* ctx, roam_object chair, uint32_t seed, uint32_t threads) {
   roam_goal_desc desc = roam_goal_desc_default();
   desc.object = chair;
   desc.category = ROAM_SEAT_CHAIR;
@@ -235,6 +233,13 @@ roam_goal_result SolveOnce(uint32_t workers, uint32_t threads, uint32_t seed) {
   REQUIRE(roam_goal_submit(ctx, &desc, &ticket) == ROAM_OK);
   roam_goal_result result = roam_goal_result_default();
   REQUIRE(roam_goal_wait(ctx, ticket, 120000, &result) == ROAM_OK);
+  return result;
+}
+
+// One goal pose on the chair, solved in a fresh context.
+roam_goal_result SolveOnce(uint32_t workers, uint32_t threads, uint32_t seed) {
+  roam_context* ctx = Create(workers, 0);
+  const roam_goal_result result = SolveChair(ctx, Chair(ctx, 0.4f, 0.5f), seed, threads);
   roam_context_destroy(ctx);
   return result;
 }
@@ -259,13 +264,7 @@ TEST_CASE("determinism: the same goal request gives bitwise the same pose in new
 std::vector<float> AnimateOnce(int others) {
   roam_context* ctx = Create(1, 1 + others);
   const roam_object chair = Chair(ctx, 0.0f, 0.0f);
-  roam_goal_desc desc = roam_goal_desc_default();
-  desc.object = chair;
-  desc.category = ROAM_SEAT_CHAIR;
-  roam_goal_ticket ticket{};
-  REQUIRE(roam_goal_submit(ctx, &desc, &ticket) == ROAM_OK);
-  roam_goal_result goal = roam_goal_result_default();
-  REQUIRE(roam_goal_wait(ctx, ticket, 120000, &goal) == ROAM_OK);
+  const roam_goal_result goal = SolveChair(ctx, chair, 0, 0);
   roam_character_desc cd = roam_character_desc_default();
   cd.position[0] = 0.8f, cd.position[2] = 2.5f;
   roam_character c{};
